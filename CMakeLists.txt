@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(curvetrace VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CT_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(CT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CT_BUILD_TESTS "Build the test suite" ON)
+option(CT_BUILD_BENCH "Build the benchmarks" ON)
+
+include(cmake/Warnings.cmake)
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(src/curves)
+add_subdirectory(src/scene)
+add_subdirectory(src/geometry)
+add_subdirectory(src/render)
+add_subdirectory(src/image)
+add_subdirectory(src/cli)
+
+if(CT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

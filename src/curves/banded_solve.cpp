@@ -1,0 +1,1 @@
+#include "curves/banded_solve.h"

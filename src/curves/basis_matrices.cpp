@@ -1,0 +1,1 @@
+#include "curves/basis_matrices.h"

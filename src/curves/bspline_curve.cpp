@@ -1,0 +1,1 @@
+#include "curves/bspline_curve.h"

@@ -1,0 +1,1 @@
+#include "curves/catmull_rom.h"

@@ -1,0 +1,1 @@
+#include "curves/lagrange_curve.h"

@@ -1,0 +1,1 @@
+#include "curves/piecewise_bezier_curve.h"

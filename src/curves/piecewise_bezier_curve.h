@@ -1,0 +1,54 @@
+#pragma once
+// The common representation of piecewise polynomial constructions: a chain of
+// Bezier pieces (any degree, each over its own [t0, t1]) plus the data the
+// user gave (control points and their parameters) and, when the construction
+// is one, its native cubic form. Bezier, Hermite, splines, Catmull-Rom and the
+// ballistic trajectory are all built as one of these.
+
+#include "curves/curve.h"
+
+#include <string>
+
+namespace ct {
+
+class PiecewiseBezierCurve final : public Curve {
+ public:
+  /// pieces must be non-empty and contiguous (pieces[k].t1 == pieces[k+1].t0, t0 < t1).
+  PiecewiseBezierCurve(std::string kind, std::vector<BezierPiece> pieces,
+                       std::vector<Vec3> controlPoints, std::vector<double> controlParams,
+                       std::optional<NativeForm> native = std::nullopt);
+
+  const std::vector<BezierPiece>& pieces() const { return m_pieces; }
+  /// Index of the piece containing t (the later one at a joint for Side::Right).
+  std::size_t pieceAt(double t, Side side = Side::Right) const;
+
+  std::string_view kind() const override { return m_kind; }
+  Interval domain() const override;
+  CurveDerivs evaluate(double t, Side side = Side::Right) const override;
+  std::vector<double> joints() const override;
+  std::vector<BezierPiece> bezierPieces() const override { return m_pieces; }
+  std::optional<NativeForm> nativeForm() const override { return m_native; }
+  std::vector<Vec3> controlPoints() const override { return m_controlPoints; }
+  std::vector<double> controlParams() const override { return m_controlParams; }
+  std::unique_ptr<Curve> transformed(const Affine& a) const override;
+  std::unique_ptr<Curve> clone() const override;
+
+ private:
+  std::string m_kind;
+  std::vector<BezierPiece> m_pieces;
+  std::vector<Vec3> m_controlPoints;
+  std::vector<double> m_controlParams;
+  std::optional<NativeForm> m_native;
+};
+
+/// A Bezier curve of degree points.size() - 1 over [0, 1] (degree == 0 means
+/// that), or with degree d and k*d + 1 points a piecewise Bezier of k pieces
+/// sharing end points, piece k over [k/K, (k+1)/K]. CurveError("points", ...)
+/// when the count does not fit the degree.
+std::unique_ptr<Curve> makeBezier(std::vector<Vec3> points, int degree = 0);
+
+/// Hermite cubic from end points p0, p1 and end derivatives s0, s1 over [0, 1]
+/// (geometry (p0, p3, s0, s3) of M_H). Control points are {p0, p1}.
+std::unique_ptr<Curve> makeHermite(const Vec3& p0, const Vec3& p1, const Vec3& s0, const Vec3& s1);
+
+}  // namespace ct

@@ -1,0 +1,1 @@
+#include "curves/polynomial_curve.h"

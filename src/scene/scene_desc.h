@@ -1,0 +1,147 @@
+#pragma once
+// The plain scene description: what the JSON file says, validated, with
+// source locations, and nothing of JSON or Embree. scene_parser.h produces it;
+// geometry/ and render/ consume it. Defaults here are the documented defaults
+// (docs/scene-format.md); units are world units, degrees for angles.
+
+#include "curves/curve.h"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ct {
+
+/// Where a value came from: file, JSON pointer and (when known) line and column.
+struct SourceLoc {
+  std::string file;
+  std::string path;  ///< JSON pointer, e.g. "/curves/3/points"
+  int line = 0;
+  int column = 0;
+};
+
+struct CameraDesc {
+  enum class Type { Perspective, Orthographic } type = Type::Perspective;
+  Vec3 eye{0.0, 0.0, 5.0};
+  Vec3 lookAt{0.0, 0.0, 0.0};
+  Vec3 up{0.0, 1.0, 0.0};
+  double fov = 40.0;           ///< vertical field of view, degrees (perspective)
+  double height = 2.0;         ///< view height in world units (orthographic)
+  double aperture = 0.0;       ///< thin-lens aperture radius; 0 = pinhole
+  double focusDistance = 0.0;  ///< 0 = distance from eye to look_at
+};
+
+enum class Tonemap { None, Clamp, Filmic };
+enum class PixelFilter { Box, Gaussian, BlackmanHarris };
+/// Extra EXR layers.
+enum class Aov { Depth, Normal, Albedo, CurveId, CurveParam, Variance };
+
+struct FilmDesc {
+  int width = 640;
+  int height = 360;
+  int spp = 16;
+  std::uint64_t seed = 0;
+  double exposure = 0.0;  ///< stops: pixel values are scaled by 2^exposure before tone mapping
+  Tonemap tonemap = Tonemap::Filmic;
+  bool transparent = false;  ///< alpha = coverage, background not drawn
+  PixelFilter filter = PixelFilter::BlackmanHarris;
+  double filterRadius = 1.5;  ///< pixels (box uses 0.5)
+  std::vector<std::string> outputs;  ///< file names; the format follows the extension
+  std::vector<Aov> aovs;
+  bool halfFloat = true;  ///< EXR pixel type
+};
+
+struct IntegratorDesc {
+  enum class Type { Path, Ao, Debug } type = Type::Path;
+  enum class Debug { Normal, CurveId, T, Speed, Curvature } debug = Debug::Normal;
+  int maxDepth = 8;
+  double aoDistance = 1.0;  ///< world units; occlusion rays longer than this miss
+};
+
+struct LightDesc {
+  enum class Type { Distant, Point, Sphere, Quad, Sky, Environment } type = Type::Distant;
+  Vec3 direction{0.0, 1.0, 0.0};  ///< distant: from the scene towards the light
+  Vec3 position{0.0, 5.0, 0.0};   ///< point, sphere centre, quad corner
+  Vec3 color{1.0};
+  double intensity = 1.0;
+  double angle = 0.5;    ///< distant: angular diameter in degrees
+  double radius = 0.5;   ///< sphere
+  Vec3 edge1{1.0, 0.0, 0.0};  ///< quad: corner + s edge1 + u edge2
+  Vec3 edge2{0.0, 0.0, 1.0};
+  Vec3 horizonColor{1.0};  ///< sky: gradient from horizon to zenith (both = constant sky)
+  Vec3 zenithColor{1.0};
+  std::string file;  ///< environment: lat-long image (resolved path)
+  double rotation = 0.0;  ///< environment: rotation about +y, degrees
+  SourceLoc loc;
+};
+
+struct MaterialDesc {
+  enum class Type { Diffuse, Conductor, Plastic, Emissive } type = Type::Diffuse;
+  std::string name;
+  Vec3 color{0.8};
+  double roughness = 0.3;  ///< GGX alpha = roughness^2
+  double ior = 1.5;        ///< plastic coating
+  double emission = 1.0;   ///< emissive: radiance = color * emission
+};
+
+/// Radius along a curve: constant, linear taper in t from r0 to r1, or one per control point.
+struct RadiusSpec {
+  enum class Kind { Constant, Taper, PerPoint } kind = Kind::Constant;
+  std::vector<double> values{0.02};
+};
+
+/// The extra geometry drawn with a curve for teaching: control points as
+/// spheres, the control polygon as thin tubes, velocity arrows s(t) at given t.
+struct OverlayDesc {
+  bool enabled = false;
+  bool points = true;
+  bool polygon = true;
+  std::vector<double> velocityAt;  ///< parameters at which to draw s(t)
+  double pointRadius = 0.0;   ///< 0 = 2.5 x curve radius
+  double lineRadius = 0.0;    ///< 0 = 0.4 x curve radius
+  double arrowScale = 0.25;   ///< arrow length = arrowScale * |s(t)|
+  int material = -1;          ///< -1 = built-in overlay material
+};
+
+struct CurveDesc {
+  std::string name;
+  std::unique_ptr<Curve> curve;
+  enum class Shape { Round, Flat, Ribbon, Polyline } shape = Shape::Round;
+  enum class PolylineStyle { Round, Cone, Flat } polylineStyle = PolylineStyle::Round;
+  RadiusSpec radius;
+  bool endCaps = true;       ///< round tubes: spheres closing the ends
+  Vec3 ribbonUp{0.0};        ///< ribbon: zero = rotation-minimising frame
+  int material = 0;          ///< index into SceneDesc::materials
+  double tolerance = 0.0;    ///< Bezier conversion tolerance; 0 = default
+  OverlayDesc overlay;
+  SourceLoc loc;
+};
+
+struct ObjectDesc {
+  enum class Type { Sphere, Quad, Mesh } type = Type::Sphere;
+  Vec3 center{0.0};
+  double radius = 1.0;
+  Vec3 corner{-1.0, 0.0, -1.0};  ///< quad: corner + s edge1 + u edge2, s, u in [0, 1]
+  Vec3 edge1{2.0, 0.0, 0.0};
+  Vec3 edge2{0.0, 0.0, 2.0};
+  std::vector<Vec3> vertices;                        ///< mesh (loaded from OBJ)
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  int material = 0;
+  SourceLoc loc;
+};
+
+struct SceneDesc {
+  std::string file;  ///< the scene file, for messages and metadata
+  CameraDesc camera;
+  FilmDesc film;
+  IntegratorDesc integrator;
+  Vec3 background{0.0};
+  std::vector<LightDesc> lights;
+  std::vector<MaterialDesc> materials;  ///< never empty after parsing (a default diffuse)
+  std::vector<CurveDesc> curves;
+  std::vector<ObjectDesc> objects;
+};
+
+}  // namespace ct

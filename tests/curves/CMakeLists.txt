@@ -1,0 +1,4 @@
+ct_add_gtest(curves_tests
+  SOURCES
+    basis_matrices_test.cpp
+  LIBS ct_curves)

@@ -1,0 +1,3 @@
+#include "curves/basis_matrices.h"
+
+#include <gtest/gtest.h>
