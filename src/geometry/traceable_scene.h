@@ -1,0 +1,50 @@
+#pragma once
+// The renderable form of a SceneDesc: curve buffers lowered to Embree (one
+// mapping table in curve_lowering.cpp), overlays and objects. The renderer
+// only talks to this interface; Embree types stay inside geometry/.
+
+#include "geometry/ray.h"
+#include "scene/scene_desc.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ct {
+
+struct GeometryOptions {
+  int imageHeight = 512;  ///< used to pick flat-curve tessellation so no facets show
+  int threads = 0;        ///< 0 = all cores (BVH build)
+};
+
+struct BuildStats {
+  double seconds = 0.0;     ///< conversion + BVH build
+  std::size_t curveSegments = 0;
+  std::size_t bytes = 0;    ///< vertex/index buffers
+  std::string isa;          ///< Embree's ISA (e.g. "AVX512")
+};
+
+class TraceableScene {
+ public:
+  /// warn receives one message per problem (e.g. radius too large for the curvature), naming the curve.
+  static std::unique_ptr<TraceableScene> build(const SceneDesc& desc, const GeometryOptions& options,
+                                               const std::function<void(const std::string&)>& warn);
+  virtual ~TraceableScene() = default;
+
+  /// Closest hit in [ray.tnear, ray.tfar], or false.
+  virtual bool intersect(const Ray& ray, SurfaceHit& hit) const = 0;
+  /// Any hit in [ray.tnear, ray.tfar].
+  virtual bool occluded(const Ray& ray) const = 0;
+  /// A ray leaving `from` in direction dir that cannot re-hit the surface it starts on
+  /// (no acne) and does not start inside another surface (no leaks).
+  virtual Ray spawnRay(const SurfaceHit& from, const Vec3f& dir,
+                       float tfar = std::numeric_limits<float>::infinity()) const = 0;
+  /// A ray from `from` to the point `to` (shadow rays), stopping just short of it.
+  virtual Ray spawnRayTo(const SurfaceHit& from, const Vec3f& to) const = 0;
+
+  virtual Aabb bounds() const = 0;
+  virtual const BuildStats& stats() const = 0;
+};
+
+}  // namespace ct

@@ -1,0 +1,39 @@
+#pragma once
+// JSON scene file -> SceneDesc. Errors name the file, the JSON pointer and the
+// line and column ("scene.json:12:7: /curves/3/points: a degree-3 Lagrange
+// curve needs 4 points, got 3").
+
+#include "scene/scene_desc.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ct {
+
+/// Bad scene input. what() is the full formatted message; the parts are kept for tests.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(SourceLoc loc, const std::string& message);
+  const SourceLoc& loc() const { return m_loc; }
+  const std::string& detail() const { return m_detail; }
+
+ private:
+  SourceLoc m_loc;
+  std::string m_detail;
+};
+
+/// `--set /json/pointer=value`: value is parsed as JSON, or taken as a string if it is not JSON.
+struct SceneOverride {
+  std::string pointer;
+  std::string value;
+};
+
+/// Reads and validates a scene file (a file holding only a `curves` array is a valid scene).
+SceneDesc loadScene(const std::string& path, const std::vector<SceneOverride>& overrides = {});
+
+/// The same from text already in memory; `path` is used for messages and to resolve relative files.
+SceneDesc parseScene(const std::string& text, const std::string& path,
+                     const std::vector<SceneOverride>& overrides = {});
+
+}  // namespace ct
