@@ -8,8 +8,9 @@ namespace ct {
 
 class LagrangeCurve final : public Curve {
  public:
-  /// points.size() == params.size() >= 2; params pairwise distinct, else
-  /// CurveError("params", "... t_i and t_j are equal (indices i and j) ...").
+  /// points.size() == params.size() >= 2, all finite; params pairwise distinct, else
+  /// CurveError("params", "Lagrange parameters t_1 and t_3 are equal (0.5); parameters
+  /// must be distinct") naming the first equal pair in index order. Params may be unsorted.
   LagrangeCurve(std::vector<Vec3> points, std::vector<double> params);
 
   int degree() const { return static_cast<int>(m_points.size()) - 1; }
@@ -28,7 +29,10 @@ class LagrangeCurve final : public Curve {
  private:
   std::vector<Vec3> m_points;
   std::vector<double> m_params;
-  std::vector<double> m_weights;  ///< barycentric weights 1 / prod_{j != i} (t_i - t_j)
+  std::vector<double> m_weights;  ///< barycentric weights 1 / prod_{j != i} (t_i - t_j), rescaled
+  /// p', p'', p''' at the nodes (differentiation matrix applied to m_points):
+  /// each derivative is itself interpolated barycentrically at the same nodes.
+  std::vector<Vec3> m_d1, m_d2, m_d3;
 };
 
 }  // namespace ct

@@ -13,7 +13,9 @@ namespace ct {
 
 class PiecewiseBezierCurve final : public Curve {
  public:
-  /// pieces must be non-empty and contiguous (pieces[k].t1 == pieces[k+1].t0, t0 < t1).
+  /// pieces must be non-empty, each with at least one point, and contiguous
+  /// (pieces[k].t1 == pieces[k+1].t0 exactly, t0 < t1); controlParams has one entry
+  /// per control point; a native form must span the same domain. Violations CT_CHECK.
   PiecewiseBezierCurve(std::string kind, std::vector<BezierPiece> pieces,
                        std::vector<Vec3> controlPoints, std::vector<double> controlParams,
                        std::optional<NativeForm> native = std::nullopt);

@@ -5,7 +5,10 @@
 
 namespace ct {
 
-/// p(t) = p0 + v0 t + g t^2 / 2: exactly a quadratic (one quadratic Bezier piece).
+/// p(t) = p0 + v0 t + g t^2 / 2: exactly a quadratic, one Bezier piece over [0, duration]
+/// with points p0, p0 + v0 T/2, p(T). Its controlPoints() are the start p0 and end p(T)
+/// (params 0 and T). CurveError("duration") unless duration is finite and > 0,
+/// CurveError("p0" | "v0" | "gravity") for non-finite vectors.
 std::unique_ptr<Curve> makeBallistic(const Vec3& p0, const Vec3& v0, const Vec3& gravity,
                                      double duration);
 
@@ -13,7 +16,8 @@ std::unique_ptr<Curve> makeBallistic(const Vec3& p0, const Vec3& v0, const Vec3&
 /// v(t) = g/k + (v0 - g/k) e^{-kt}, p(t) = p0 + (g/k) t + (v0 - g/k)(1 - e^{-kt}) / k.
 class DragTrajectory final : public Curve {
  public:
-  /// drag k >= 0 (1/s; k == 0 is the ballistic limit), duration > 0.
+  /// drag k >= 0 (1/s; k == 0 is the ballistic limit, evaluated by series without
+  /// dividing by k), duration > 0; CurveError("drag" | "duration" | "p0" | ...) otherwise.
   DragTrajectory(const Vec3& p0, const Vec3& v0, const Vec3& gravity, double drag, double duration);
 
   std::string_view kind() const override { return "drag_trajectory"; }

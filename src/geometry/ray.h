@@ -30,6 +30,7 @@ struct SurfaceHit {
   std::uint32_t objectIndex = 0;  ///< index into SceneDesc::objects (Object hits)
   double curveParam = 0.0;        ///< global curve parameter t at the hit (Curve hits)
   float across = 0.0f;            ///< across-width coordinate in [-1, 1] (0 on the axis side facing the ray)
+  float radius = 0.0f;            ///< local tube radius / ribbon half-width / sphere radius (0: flat objects)
   int material = 0;               ///< index into SceneDesc::materials; -1 = built-in overlay material
   std::uint32_t geomID = 0;       ///< backend ids, for self-intersection handling
   std::uint32_t primID = 0;

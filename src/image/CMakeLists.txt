@@ -1,6 +1,14 @@
 # OIIO image I/O, diff, sheets. OIIO appears only here.
 add_library(ct_image STATIC
-  image_placeholder.cpp
+  colormap.cpp
+  diff.cpp
+  diff_report.cpp
+  flip.cpp
+  image_io.cpp
+  image_ops.cpp
+  noise_aware.cpp
+  pixel_classes.cpp
+  stat_math.cpp
 )
 target_include_directories(ct_image PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ct_image PUBLIC ct_curves PRIVATE OpenImageIO::OpenImageIO TBB::tbb ct_warnings)

@@ -1,6 +1,14 @@
-# JSON -> SceneDesc. The only layer that sees JSON.
+# JSON -> SceneDesc. The only layer that sees JSON; nlohmann/json.hpp stays in
+# the .cpp files and the internal headers json_document.h, json_reader.h and
+# curve_parser.h, which no other layer includes.
 add_library(ct_scene STATIC
+  curve_parser.cpp
+  json_document.cpp
+  json_reader.cpp
+  obj_reader.cpp
   scene_desc.cpp
+  scene_parser.cpp
+  suggest.cpp
 )
 target_include_directories(ct_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ct_scene PUBLIC ct_curves PRIVATE nlohmann_json::nlohmann_json ct_warnings)

@@ -29,6 +29,9 @@ struct SceneOverride {
   std::string value;
 };
 
+/// Splits a `--set` argument "/json/pointer=value" at its first '='; SceneError if there is none.
+SceneOverride parseSceneOverride(const std::string& argument);
+
 /// Reads and validates a scene file (a file holding only a `curves` array is a valid scene).
 SceneDesc loadScene(const std::string& path, const std::vector<SceneOverride>& overrides = {});
 

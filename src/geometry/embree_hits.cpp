@@ -1,0 +1,275 @@
+// Hit reconstruction and secondary-ray spawning for EmbreeTraceableScene.
+// Embree's hit (t, u, Ng) is turned into exact surface data in double precision:
+// for round curves Embree reports v = 0 and only an approximate u, so the axis
+// point is found again by projecting the hit onto the drawn segment, and the
+// normal, the across-width coordinate and the surface point follow from it.
+
+#include "geometry/embree_scene.h"
+
+#include "geometry/ray_offset.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ct {
+
+namespace {
+
+Vec3 safeNormalize(const Vec3& v, const Vec3& fallback) {
+  const double l = glm::length(v);
+  return l > 0.0 && std::isfinite(l) ? v / l : fallback;
+}
+
+/// Any unit vector perpendicular to unit n.
+Vec3 anyPerpendicular(const Vec3& n) {
+  const Vec3 a = std::abs(n.x) < 0.6 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  return glm::normalize(a - glm::dot(a, n) * n);
+}
+
+/// Unit v with its component along unit t removed (fallback when v is parallel to t).
+Vec3 perpendicularPart(const Vec3& v, const Vec3& t, const Vec3& fallback) {
+  return safeNormalize(v - glm::dot(v, t) * t, fallback);
+}
+
+/// Across-width coordinate of radial direction R seen along ray direction d on an axis
+/// with tangent T: R . normalize(T x d), i.e. +1 / -1 at the silhouettes, 0 facing the ray.
+double acrossOf(const Vec3& radial, const Vec3& tangent, const Vec3& d) {
+  const Vec3 b = glm::cross(tangent, d);
+  const double l = glm::length(b);
+  return l > 0.0 ? std::clamp(glm::dot(radial, b / l), -1.0, 1.0) : 0.0;
+}
+
+Vec3f toF(const Vec3& v) { return Vec3f(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)); }
+
+void setFrame(SurfaceHit& hit, const Vec3& position, const Vec3& ng, const Vec3& ns, const Vec3& tangent) {
+  hit.position = toF(position);
+  hit.geometricNormal = toF(ng);
+  hit.shadingNormal = toF(ns);
+  hit.tangent = toF(tangent);
+}
+
+RTCRayHit toEmbree(const Ray& ray) {
+  RTCRayHit rh{};
+  rh.ray.org_x = ray.origin.x;
+  rh.ray.org_y = ray.origin.y;
+  rh.ray.org_z = ray.origin.z;
+  rh.ray.tnear = ray.tnear;
+  rh.ray.dir_x = ray.direction.x;
+  rh.ray.dir_y = ray.direction.y;
+  rh.ray.dir_z = ray.direction.z;
+  rh.ray.time = ray.time;
+  rh.ray.tfar = ray.tfar;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+}  // namespace
+
+bool EmbreeTraceableScene::intersect(const Ray& ray, SurfaceHit& hit) const {
+  RTCRayHit rh = toEmbree(ray);
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  rtcIntersect1(m_scene.get(), &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  fillHit(ray, rh, hit);
+  return true;
+}
+
+bool EmbreeTraceableScene::occluded(const Ray& ray) const {
+  RTCRayHit rh = toEmbree(ray);
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  rtcOccluded1(m_scene.get(), &ctx, &rh.ray);
+  return rh.ray.tfar == -std::numeric_limits<float>::infinity();
+}
+
+void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceHit& hit) const {
+  hit = SurfaceHit{};
+  hit.distance = rh.ray.tfar;
+  hit.geomID = rh.hit.geomID;
+  hit.primID = rh.hit.primID;
+  const Vec3 o(ray.origin), d(ray.direction);
+  const Vec3 x = o + static_cast<double>(rh.ray.tfar) * d;
+  const Vec3 dn = safeNormalize(d, Vec3(0, 0, 1));
+  const Vec3 ngEmbree = safeNormalize(Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), -dn);
+  const GeomInfo& g = m_geoms[rh.hit.geomID];
+  const std::uint32_t prim = rh.hit.primID;
+
+  switch (g.kind) {
+    case GeomKind::Curve:
+      fillCurveHit(m_curves[g.index], prim, rh.hit.u, x, dn, ngEmbree, hit);
+      return;
+    case GeomKind::AuxSpheres: {
+      const AuxSphere& s = m_aux[prim];
+      const Vec3 n = safeNormalize(x - s.center, ngEmbree);
+      const Vec3 tangent =
+          s.tangent == Vec3(0.0) ? anyPerpendicular(n) : perpendicularPart(s.tangent, n, anyPerpendicular(n));
+      setFrame(hit, s.center + s.radius * n, n, n, tangent);
+      hit.kind = s.overlay ? SurfaceHit::Kind::Overlay : SurfaceHit::Kind::Curve;
+      hit.curveIndex = s.curveIndex;
+      hit.curveParam = s.param;
+      hit.material = s.material;
+      hit.radius = static_cast<float>(s.radius);
+      // Caps continue the tube's across coordinate over the rim.
+      if (!s.overlay && s.tangent != Vec3(0.0)) hit.across = static_cast<float>(acrossOf(n, s.tangent, dn));
+      return;
+    }
+    case GeomKind::OverlayLines:
+    case GeomKind::OverlayCones: {
+      const LineSet& set = g.kind == GeomKind::OverlayLines ? m_lines : m_cones;
+      const LineRecord& rec = set.records[prim];
+      const glm::vec4 a = set.vertices[set.indices[prim]], b = set.vertices[set.indices[prim] + 1];
+      const Vec3 pa(a), pb(b);
+      const Vec3 axis = safeNormalize(pb - pa, anyPerpendicular(ngEmbree));
+      const double u = std::clamp(static_cast<double>(rh.hit.u), 0.0, 1.0);
+      // Embree's cone and cone-sphere normals are exact and outward.
+      setFrame(hit, x, ngEmbree, ngEmbree, axis);
+      hit.kind = SurfaceHit::Kind::Overlay;
+      hit.curveIndex = rec.curveIndex;
+      hit.curveParam = rec.t0 + u * (rec.t1 - rec.t0);
+      hit.material = rec.material;
+      hit.radius = static_cast<float>(a.w + u * (b.w - a.w));
+      const Vec3 radial = perpendicularPart(x - (pa + u * (pb - pa)), axis, ngEmbree);
+      hit.across = static_cast<float>(acrossOf(radial, axis, dn));
+      return;
+    }
+    case GeomKind::ObjectSpheres: {
+      const glm::vec4 s = m_sphereVertices[prim];
+      const Vec3 c(s);
+      const Vec3 n = safeNormalize(x - c, ngEmbree);
+      const Vec3 tangent = perpendicularPart(glm::cross(Vec3(0, 1, 0), n), n, anyPerpendicular(n));
+      setFrame(hit, c + static_cast<double>(s.w) * n, n, n, tangent);
+      hit.kind = SurfaceHit::Kind::Object;
+      hit.objectIndex = m_spherePrims[prim].objectIndex;
+      hit.material = m_spherePrims[prim].material;
+      hit.radius = s.w;
+      return;
+    }
+    case GeomKind::Quads: {
+      const auto& q = m_quadIndices[prim];
+      const Vec3 p0(m_quadVertices[q[0]]), p1(m_quadVertices[q[1]]), p3(m_quadVertices[q[3]]);
+      const Vec3 e1 = p1 - p0, e2 = p3 - p0;
+      Vec3 n = safeNormalize(glm::cross(e1, e2), ngEmbree);
+      if (glm::dot(n, dn) > 0.0) n = -n;  // two-sided: face the incoming ray
+      const Vec3 onPlane = x - glm::dot(x - p0, n) * n;
+      setFrame(hit, onPlane, n, n, safeNormalize(e1, anyPerpendicular(n)));
+      hit.kind = SurfaceHit::Kind::Object;
+      hit.objectIndex = m_quadPrims[prim].objectIndex;
+      hit.material = m_quadPrims[prim].material;
+      return;
+    }
+    case GeomKind::Mesh: {
+      const MeshData& mesh = m_meshes[g.index];
+      const auto& tri = mesh.triangles[prim];
+      const Vec3 p0(mesh.vertices[tri[0]]), p1(mesh.vertices[tri[1]]), p2(mesh.vertices[tri[2]]);
+      const double u = rh.hit.u, v = rh.hit.v;
+      Vec3 n = safeNormalize(glm::cross(p1 - p0, p2 - p0), ngEmbree);
+      if (glm::dot(n, dn) > 0.0) n = -n;
+      setFrame(hit, (1.0 - u - v) * p0 + u * p1 + v * p2, n, n, safeNormalize(p1 - p0, anyPerpendicular(n)));
+      hit.kind = SurfaceHit::Kind::Object;
+      hit.objectIndex = mesh.prim.objectIndex;
+      hit.material = mesh.prim.material;
+      return;
+    }
+  }
+}
+
+void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t prim, double uEmbree, const Vec3& x,
+                                        const Vec3& d, const Vec3& ng, SurfaceHit& hit) const {
+  const double u = projectOntoSegment(b, prim, x, uEmbree);
+  const SegmentPoint sp = evaluateSegment(b, prim, u);
+  const Vec3 tangent = safeNormalize(sp.d1, anyPerpendicular(ng));
+  const Vec3 radial = perpendicularPart(x - sp.p, tangent, ng);
+  hit.kind = SurfaceHit::Kind::Curve;
+  hit.curveIndex = b.curveIndex;
+  hit.curveParam = b.segmentRange[prim].at(u);
+  hit.material = m_curveInfo[b.curveIndex].material;
+  hit.radius = static_cast<float>(sp.r);
+
+  switch (b.style) {
+    case CurveStyle::Round:
+    case CurveStyle::Cone: {
+      if (b.basis == CurveBasis::Linear) {
+        // Cones (and the joint spheres of round linear curves) are intersected in
+        // closed form; Embree's outward normal is exact there.
+        setFrame(hit, x, ng, ng, tangent);
+        hit.across = static_cast<float>(acrossOf(radial, tangent, d));
+        return;
+      }
+      // Swept circle: the surface point is p(u) + r(u) R in the plane normal to the
+      // tangent; its normal tilts against the tangent by the radius slope,
+      // n ~ R - (dr/ds) T with dr/ds = r'(u) / |p'(u)| (a cone's normal).
+      const double speed = glm::length(sp.d1);
+      const double slope = speed > 0.0 ? sp.dr / speed : 0.0;
+      const Vec3 n = safeNormalize(radial - slope * tangent, ng);
+      setFrame(hit, sp.p + sp.r * radial, n, n, tangent);
+      hit.across = static_cast<float>(acrossOf(radial, tangent, d));
+      return;
+    }
+    case CurveStyle::Flat: {
+      // Ray-facing ribbon: its plane contains the axis and B = T x d; the shading
+      // normal is that of the tube the ribbon stands for, h B + sqrt(1 - h^2) N.
+      const Vec3 facing = perpendicularPart(-d, tangent, -d);
+      const Vec3 across = safeNormalize(glm::cross(tangent, d), anyPerpendicular(tangent));
+      const double h = sp.r > 0.0 ? std::clamp(glm::dot(x - sp.p, across) / sp.r, -1.0, 1.0) : 0.0;
+      const Vec3 shading = safeNormalize(h * across + std::sqrt(std::max(0.0, 1.0 - h * h)) * facing, facing);
+      setFrame(hit, x, facing, shading, tangent);
+      hit.across = static_cast<float>(h);
+      return;
+    }
+    case CurveStyle::NormalOriented: {
+      Vec3 n = ng;
+      if (glm::dot(n, d) > 0.0) n = -n;  // two-sided: face the incoming ray
+      Vec3 shading = perpendicularPart(segmentNormal(b, prim, u), tangent, n);
+      if (glm::dot(shading, n) < 0.0) shading = -shading;
+      const Vec3 width = safeNormalize(glm::cross(tangent, shading), anyPerpendicular(tangent));
+      setFrame(hit, x, n, shading, tangent);
+      hit.across = sp.r > 0.0 ? static_cast<float>(std::clamp(glm::dot(x - sp.p, width) / sp.r, -1.0, 1.0)) : 0.0f;
+      return;
+    }
+  }
+}
+
+Ray EmbreeTraceableScene::spawnRay(const SurfaceHit& from, const Vec3f& dir, float tfar) const {
+  Ray r;
+  r.direction = dir;
+  r.tnear = 0.0f;  // the origin offset alone keeps the ray off its surface (ray_offset.h)
+  r.tfar = tfar;
+  const float eps = surfaceOffset(from.position, from.radius, m_sceneScale);
+  if (from.geomID < m_geoms.size() && m_geoms[from.geomID].kind == GeomKind::Curve) {
+    const std::uint32_t curve = m_geoms[from.geomID].index;
+    const CurveBuffers& b = m_curves[curve];
+    if (b.style == CurveStyle::Flat && from.primID < b.segmentCount()) {
+      // Start on the virtual tube the ribbon stands for, on the side dir leaves into.
+      const ParamRange& range = b.segmentRange[from.primID];
+      const double len = range.t1 - range.t0;
+      const double u = len > 0.0 ? std::clamp((from.curveParam - range.t0) / len, 0.0, 1.0) : 0.0;
+      const SegmentPoint sp = evaluateSegment(b, from.primID, u);
+      const Vec3 normal(from.geometricNormal);
+      const Vec3 tangent = safeNormalize(sp.d1, Vec3(from.tangent));
+      const Vec3 side = perpendicularPart(Vec3(dir), tangent, normal);
+      const double offset = sp.r + static_cast<double>(eps) + static_cast<double>(m_curveInfo[curve].flatMargin);
+      r.origin = toF(sp.p + offset * side);
+      return r;
+    }
+  }
+  r.origin = offsetAlongNormal(from.position, from.geometricNormal, dir, eps);
+  return r;
+}
+
+Ray EmbreeTraceableScene::spawnRayTo(const SurfaceHit& from, const Vec3f& to) const {
+  Ray r = spawnRay(from, to - from.position, 1.0f);
+  r.direction = to - r.origin;
+  r.tfar = tfarShortOf(r.origin, to, m_sceneScale);
+  return r;
+}
+
+}  // namespace ct

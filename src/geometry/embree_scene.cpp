@@ -1,0 +1,425 @@
+#include "geometry/embree_scene.h"
+
+#include "curves/check.h"
+#include "geometry/curve_checks.h"
+#include "geometry/curve_lowering.h"
+#include "geometry/overlay_geometry.h"
+
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+namespace ct {
+
+namespace {
+
+static_assert(kNeighborLeft == RTC_CURVE_FLAG_NEIGHBOR_LEFT && kNeighborRight == RTC_CURVE_FLAG_NEIGHBOR_RIGHT,
+              "neutral neighbour flags must match Embree's");
+
+/// The Embree geometry type of a lowered curve: basis x cross-section.
+RTCGeometryType curveGeometryType(CurveBasis basis, CurveStyle style) {
+  switch (basis) {
+    case CurveBasis::Linear:
+      if (style == CurveStyle::Round) return RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE;
+      if (style == CurveStyle::Cone) return RTC_GEOMETRY_TYPE_CONE_LINEAR_CURVE;
+      if (style == CurveStyle::Flat) return RTC_GEOMETRY_TYPE_FLAT_LINEAR_CURVE;
+      break;
+    case CurveBasis::Bezier:
+      if (style == CurveStyle::Round) return RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE;
+      if (style == CurveStyle::Flat) return RTC_GEOMETRY_TYPE_FLAT_BEZIER_CURVE;
+      if (style == CurveStyle::NormalOriented) return RTC_GEOMETRY_TYPE_NORMAL_ORIENTED_BEZIER_CURVE;
+      break;
+    case CurveBasis::BSpline:
+      if (style == CurveStyle::Round) return RTC_GEOMETRY_TYPE_ROUND_BSPLINE_CURVE;
+      if (style == CurveStyle::Flat) return RTC_GEOMETRY_TYPE_FLAT_BSPLINE_CURVE;
+      if (style == CurveStyle::NormalOriented) return RTC_GEOMETRY_TYPE_NORMAL_ORIENTED_BSPLINE_CURVE;
+      break;
+    case CurveBasis::Hermite:
+      if (style == CurveStyle::Round) return RTC_GEOMETRY_TYPE_ROUND_HERMITE_CURVE;
+      if (style == CurveStyle::Flat) return RTC_GEOMETRY_TYPE_FLAT_HERMITE_CURVE;
+      break;
+    case CurveBasis::CatmullRom:
+      if (style == CurveStyle::Round) return RTC_GEOMETRY_TYPE_ROUND_CATMULL_ROM_CURVE;
+      if (style == CurveStyle::Flat) return RTC_GEOMETRY_TYPE_FLAT_CATMULL_ROM_CURVE;
+      if (style == CurveStyle::NormalOriented) return RTC_GEOMETRY_TYPE_NORMAL_ORIENTED_CATMULL_ROM_CURVE;
+      break;
+  }
+  CT_CHECK(false && "no Embree geometry for this basis and style");
+  return RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE;
+}
+
+glm::vec4 xyzr(const Vec3& p, double r) {
+  return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z), static_cast<float>(r)};
+}
+
+Vec3 safeNormalize(const Vec3& v) {
+  const double l = glm::length(v);
+  return l > 0.0 ? v / l : Vec3(0.0);
+}
+
+double maxAbs(const Vec3& p) { return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}); }
+
+std::string objectLabel(const ObjectDesc& o, std::size_t index) {
+  std::ostringstream out;
+  out << "object #" << index;
+  if (!o.loc.file.empty()) {
+    out << " (" << o.loc.file;
+    if (o.loc.line > 0) out << ":" << o.loc.line;
+    out << ")";
+  }
+  return out.str();
+}
+
+bool cpuHas(const char* feature) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  return __builtin_cpu_supports(feature) != 0;
+#else
+  (void)feature;
+  return false;
+#endif
+}
+
+/// Embree 3 reports no ISA name; derive it from the native packet widths it
+/// supports on this CPU (16: AVX-512, 8: AVX/AVX2, 4: SSE).
+std::string detectIsa(RTCDevice device) {
+  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) && cpuHas("avx512f")) return "AVX512";
+  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) && cpuHas("avx")) {
+    return cpuHas("avx2") ? "AVX2" : "AVX";
+  }
+  return cpuHas("sse4.2") ? "SSE4.2" : "SSE2";
+}
+
+}  // namespace
+
+std::unique_ptr<TraceableScene> TraceableScene::build(const SceneDesc& desc, const GeometryOptions& options,
+                                                      const std::function<void(const std::string&)>& warn) {
+  return std::make_unique<EmbreeTraceableScene>(desc, options, warn);
+}
+
+EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const GeometryOptions& options,
+                                           const std::function<void(const std::string&)>& warn) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string config = "verbose=0";
+  if (options.threads > 0) config += ",threads=" + std::to_string(options.threads);
+  m_device = DeviceRef(rtcNewDevice(config.c_str()));
+  if (!m_device) {
+    throw std::runtime_error(std::string("Embree error ") + embreeErrorName(rtcGetDeviceError(nullptr)) +
+                             " while creating the device (config \"" + config + "\")");
+  }
+  m_errors.attach(m_device.get());
+  m_scene = SceneRef(rtcNewScene(m_device.get()));
+  // Robust traversal: no hits lost at the seams of the BVH by fast-math shortcuts.
+  rtcSetSceneFlags(m_scene.get(), RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(m_scene.get(), RTC_BUILD_QUALITY_MEDIUM);
+  m_errors.throwIfError("creating the scene");
+
+  lowerCurves(desc, options, warn);
+  addCurveSpheres(desc);
+  addOverlays(desc);
+  addObjects(desc);
+  commitGeometries();
+  rtcCommitScene(m_scene.get());
+  m_errors.throwIfError("building the BVH");
+
+  RTCBounds b;
+  rtcGetSceneBounds(m_scene.get(), &b);
+  if (!m_geoms.empty() && b.lower_x <= b.upper_x) {
+    m_bounds.extend(Vec3(b.lower_x, b.lower_y, b.lower_z));
+    m_bounds.extend(Vec3(b.upper_x, b.upper_y, b.upper_z));
+    m_sceneScale = static_cast<float>(std::max(maxAbs(m_bounds.lo), maxAbs(m_bounds.hi)));
+  }
+
+  m_stats.isa = detectIsa(m_device.get());
+  for (const CurveBuffers& c : m_curves) {
+    m_stats.curveSegments += c.segmentCount();
+    m_stats.bytes += c.bytes();
+  }
+  m_stats.bytes += m_auxVertices.size() * sizeof(glm::vec4) + m_aux.size() * sizeof(AuxSphere);
+  for (const LineSet* s : {&m_lines, &m_cones}) {
+    m_stats.bytes += s->vertices.size() * sizeof(glm::vec4) + s->indices.size() * sizeof(std::uint32_t) +
+                     s->flags.size() + s->records.size() * sizeof(LineRecord);
+  }
+  m_stats.bytes += m_sphereVertices.size() * sizeof(glm::vec4) + m_quadVertices.size() * sizeof(glm::vec4) +
+                   m_quadIndices.size() * sizeof(m_quadIndices[0]);
+  for (const MeshData& m : m_meshes) {
+    m_stats.bytes += m.vertices.size() * sizeof(glm::vec4) + m.triangles.size() * sizeof(m.triangles[0]);
+  }
+  m_stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOptions& options,
+                                       const std::function<void(const std::string&)>& warn) {
+  const std::size_t n = desc.curves.size();
+  m_curves.resize(n);
+  m_curveInfo.resize(n);
+  std::vector<std::optional<std::string>> warnings(n);
+  auto lowerOne = [&](std::size_t i) {
+    const auto index = static_cast<std::uint32_t>(i);
+    m_curves[i] = lowerCurve(desc.curves[i], index);
+    warnings[i] = radiusCurvatureWarning(desc.curves[i], index);
+    CurveInfo& info = m_curveInfo[i];
+    info.material = desc.curves[i].material;
+    if (m_curves[i].style == CurveStyle::Flat) {
+      info.tessellationRate = flatTessellationRate(m_curves[i], desc.camera, options.imageHeight);
+      info.flatMargin = static_cast<float>(flatChordDeviation(m_curves[i], info.tessellationRate));
+    }
+  };
+  // Curves are independent; the result does not depend on the order or thread count.
+  if (options.threads == 1 || n < 2) {
+    for (std::size_t i = 0; i < n; ++i) lowerOne(i);
+  } else {
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    arena.execute([&] { tbb::parallel_for(std::size_t{0}, n, lowerOne); });
+  }
+  // Warnings in curve order, one per curve at most.
+  if (warn) {
+    for (const auto& w : warnings) {
+      if (w) warn(*w);
+    }
+  }
+}
+
+void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
+  for (std::size_t i = 0; i < m_curves.size(); ++i) {
+    const CurveBuffers& b = m_curves[i];
+    if (b.style != CurveStyle::Round || b.segmentCount() == 0) continue;
+    const CurveDesc& cd = desc.curves[i];
+    const std::size_t m = b.segmentCount();
+    const SegmentPoint s0 = evaluateSegment(b, 0, 0.0);
+    const SegmentPoint s1 = evaluateSegment(b, m - 1, 1.0);
+    const Vec3 t0 = safeNormalize(s0.d1), t1 = safeNormalize(s1.d1);
+    const double tol = 1e-6 * (maxAbs(s0.p) + b.maxRadius);
+    const bool closed = glm::length(s0.p - s1.p) <= tol && glm::dot(t0, t1) > 0.9999;
+    auto add = [&](const SegmentPoint& s, const Vec3& axis, const Vec3& tangent, double param) {
+      if (!(s.r > 0.0)) return;
+      AuxSphere a;
+      a.center = s.p;
+      a.radius = s.r;
+      a.axis = axis;
+      a.tangent = tangent;
+      a.curveIndex = static_cast<std::uint32_t>(i);
+      a.param = param;
+      a.material = cd.material;
+      m_aux.push_back(a);
+      m_auxVertices.push_back(xyzr(s.p, s.r));
+    };
+    if (b.basis == CurveBasis::Linear) {
+      // Embree's round linear segments end in a sphere and join through spheres,
+      // but the first one starts open: close it with a full sphere (the cone from a
+      // radius r0 touches that sphere along a circle that is not its equator).
+      if (cd.endCaps && !closed) add(s0, Vec3(0.0), t0, b.segmentRange.front().t0);
+      continue;
+    }
+    // Swept circles end in open rims: hemispheres facing out along the end tangents.
+    if (cd.endCaps && !closed) {
+      add(s0, -t0, t0, b.segmentRange.front().t0);
+      add(s1, t1, t1, b.segmentRange.back().t1);
+    }
+    // At a kink the circles of the two segments are tilted against each other and
+    // leave a wedge open on the outside of the bend: a sphere fills it exactly.
+    for (std::size_t s = 0; s + 1 < m; ++s) {
+      const SegmentPoint a = evaluateSegment(b, s, 1.0);
+      const SegmentPoint c = evaluateSegment(b, s + 1, 0.0);
+      if (glm::length(a.p - c.p) > tol) continue;
+      const Vec3 ta = safeNormalize(a.d1), tc = safeNormalize(c.d1);
+      if (glm::dot(ta, tc) > std::cos(1e-3)) continue;
+      SegmentPoint joint = a;
+      joint.r = std::max(a.r, c.r);
+      add(joint, Vec3(0.0), safeNormalize(ta + tc), b.segmentRange[s].t1);
+    }
+  }
+}
+
+void EmbreeTraceableScene::addOverlays(const SceneDesc& desc) {
+  OverlayGeometry og;
+  for (std::size_t i = 0; i < desc.curves.size(); ++i) {
+    appendOverlay(desc.curves[i], static_cast<std::uint32_t>(i), m_curves[i].maxRadius, og);
+  }
+  auto addSphere = [&](const Vec3& c, double r, std::uint32_t curve, double param, int material) {
+    AuxSphere a;
+    a.center = c;
+    a.radius = r;
+    a.curveIndex = curve;
+    a.param = param;
+    a.material = material;
+    a.overlay = true;
+    m_aux.push_back(a);
+    m_auxVertices.push_back(xyzr(c, r));
+  };
+  for (const OverlaySphere& s : og.spheres) addSphere(s.center, s.radius, s.curveIndex, s.param, s.material);
+  for (const OverlayChain& ch : og.chains) {
+    const auto base = static_cast<std::uint32_t>(m_lines.vertices.size());
+    for (const Vec3& p : ch.points) m_lines.vertices.push_back(xyzr(p, ch.radius));
+    const std::size_t n = ch.points.size() - 1;
+    for (std::size_t k = 0; k < n; ++k) {
+      m_lines.indices.push_back(base + static_cast<std::uint32_t>(k));
+      std::uint8_t f = 0;
+      if (k > 0) f |= kNeighborLeft;
+      if (k + 1 < n) f |= kNeighborRight;
+      m_lines.flags.push_back(f);
+      m_lines.records.push_back({ch.curveIndex, ch.params[k], ch.params[k + 1], ch.material});
+    }
+    // Round linear chains start open (see addCurveSpheres).
+    addSphere(ch.points.front(), ch.radius, ch.curveIndex, ch.params.front(), ch.material);
+  }
+  for (const OverlayCone& c : og.cones) {
+    m_cones.indices.push_back(static_cast<std::uint32_t>(m_cones.vertices.size()));
+    m_cones.vertices.push_back(xyzr(c.base, c.baseRadius));
+    m_cones.vertices.push_back(xyzr(c.tip, 0.0));
+    m_cones.flags.push_back(0);  // no neighbours: both ends closed by discs
+    m_cones.records.push_back({c.curveIndex, c.param, c.param, c.material});
+  }
+}
+
+void EmbreeTraceableScene::addObjects(const SceneDesc& desc) {
+  for (std::size_t i = 0; i < desc.objects.size(); ++i) {
+    const ObjectDesc& o = desc.objects[i];
+    const ObjectPrim prim{static_cast<std::uint32_t>(i), o.material};
+    switch (o.type) {
+      case ObjectDesc::Type::Sphere:
+        if (!(o.radius > 0.0) || !std::isfinite(o.radius)) {
+          throw std::invalid_argument(objectLabel(o, i) + ": sphere radius must be > 0, got " +
+                                      std::to_string(o.radius));
+        }
+        m_sphereVertices.push_back(xyzr(o.center, o.radius));
+        m_spherePrims.push_back(prim);
+        break;
+      case ObjectDesc::Type::Quad: {
+        if (!(glm::length(glm::cross(o.edge1, o.edge2)) > 0.0)) {
+          throw std::invalid_argument(objectLabel(o, i) + ": quad edges are parallel or zero");
+        }
+        const auto base = static_cast<std::uint32_t>(m_quadVertices.size());
+        for (const Vec3& p : {o.corner, o.corner + o.edge1, o.corner + o.edge1 + o.edge2, o.corner + o.edge2}) {
+          m_quadVertices.push_back(xyzr(p, 0.0));
+        }
+        m_quadIndices.push_back({base, base + 1, base + 2, base + 3});
+        m_quadPrims.push_back(prim);
+        break;
+      }
+      case ObjectDesc::Type::Mesh: {
+        MeshData mesh;
+        mesh.prim = prim;
+        for (const Vec3& p : o.vertices) mesh.vertices.push_back(xyzr(p, 0.0));
+        for (std::size_t t = 0; t < o.triangles.size(); ++t) {
+          for (std::uint32_t v : o.triangles[t]) {
+            if (v >= o.vertices.size()) {
+              throw std::invalid_argument(objectLabel(o, i) + ": triangle " + std::to_string(t) +
+                                          " uses vertex " + std::to_string(v) + " of " +
+                                          std::to_string(o.vertices.size()));
+            }
+          }
+        }
+        mesh.triangles = o.triangles;
+        if (!mesh.triangles.empty()) m_meshes.push_back(std::move(mesh));
+        break;
+      }
+    }
+  }
+}
+
+std::uint32_t EmbreeTraceableScene::attach(RTCGeometry g, GeomKind kind, std::uint32_t index) {
+  rtcCommitGeometry(g);
+  const auto id = static_cast<std::uint32_t>(m_geoms.size());
+  rtcAttachGeometryByID(m_scene.get(), g, id);
+  m_geoms.push_back({kind, index});
+  return id;
+}
+
+void EmbreeTraceableScene::commitGeometries() {
+  RTCDevice dev = m_device.get();
+  constexpr unsigned vec4Size = sizeof(glm::vec4);
+  // Curves first, so that a curve's geomID is its index.
+  for (std::size_t i = 0; i < m_curves.size(); ++i) {
+    const CurveBuffers& b = m_curves[i];
+    GeometryRef g(rtcNewGeometry(dev, curveGeometryType(b.basis, b.style)));
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, b.vertices.data(), 0,
+                               vec4Size, b.vertices.size());
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, b.indices.data(), 0,
+                               sizeof(std::uint32_t), b.indices.size());
+    if (!b.tangents.empty()) {
+      rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_TANGENT, 0, RTC_FORMAT_FLOAT4, b.tangents.data(), 0,
+                                 vec4Size, b.tangents.size());
+    }
+    if (!b.normals.empty()) {
+      rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_NORMAL, 0, RTC_FORMAT_FLOAT3, b.normals.data(), 0,
+                                 vec4Size, b.normals.size());
+    }
+    if (!b.flags.empty()) {
+      rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, b.flags.data(), 0, 1,
+                                 b.flags.size());
+    }
+    if (b.style == CurveStyle::Flat) {
+      rtcSetGeometryTessellationRate(g.get(), static_cast<float>(m_curveInfo[i].tessellationRate));
+    }
+    attach(g.get(), GeomKind::Curve, static_cast<std::uint32_t>(i));
+    m_errors.throwIfError("creating a curve geometry");
+  }
+  if (!m_aux.empty()) {
+    GeometryRef g(rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_SPHERE_POINT));
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, m_auxVertices.data(), 0,
+                               vec4Size, m_auxVertices.size());
+    rtcSetGeometryUserData(g.get(), this);
+    rtcSetGeometryIntersectFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
+    rtcSetGeometryOccludedFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
+    attach(g.get(), GeomKind::AuxSpheres, 0);
+  }
+  for (auto [set, type, kind] : {std::tuple{&m_lines, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE, GeomKind::OverlayLines},
+                                 std::tuple{&m_cones, RTC_GEOMETRY_TYPE_CONE_LINEAR_CURVE, GeomKind::OverlayCones}}) {
+    if (set->indices.empty()) continue;
+    GeometryRef g(rtcNewGeometry(dev, type));
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, set->vertices.data(), 0,
+                               vec4Size, set->vertices.size());
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, set->indices.data(), 0,
+                               sizeof(std::uint32_t), set->indices.size());
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, set->flags.data(), 0, 1,
+                               set->flags.size());
+    attach(g.get(), kind, 0);
+  }
+  if (!m_sphereVertices.empty()) {
+    GeometryRef g(rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_SPHERE_POINT));
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, m_sphereVertices.data(), 0,
+                               vec4Size, m_sphereVertices.size());
+    attach(g.get(), GeomKind::ObjectSpheres, 0);
+  }
+  if (!m_quadIndices.empty()) {
+    GeometryRef g(rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_QUAD));
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m_quadVertices.data(), 0,
+                               vec4Size, m_quadVertices.size());
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, m_quadIndices.data(), 0,
+                               sizeof(m_quadIndices[0]), m_quadIndices.size());
+    attach(g.get(), GeomKind::Quads, 0);
+  }
+  for (std::size_t i = 0; i < m_meshes.size(); ++i) {
+    MeshData& mesh = m_meshes[i];
+    GeometryRef g(rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE));
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, mesh.vertices.data(), 0,
+                               vec4Size, mesh.vertices.size());
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.triangles.data(), 0,
+                               sizeof(mesh.triangles[0]), mesh.triangles.size());
+    attach(g.get(), GeomKind::Mesh, static_cast<std::uint32_t>(i));
+  }
+  m_errors.throwIfError("creating the geometries");
+}
+
+void EmbreeTraceableScene::auxSphereFilter(const RTCFilterFunctionNArguments* args) {
+  const auto* self = static_cast<const EmbreeTraceableScene*>(args->geometryUserPtr);
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    const AuxSphere& s = self->m_aux[RTCHitN_primID(args->hit, n, i)];
+    if (s.axis == Vec3(0.0)) continue;
+    const Vec3 o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i));
+    const Vec3 d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
+    const Vec3 x = o + static_cast<double>(RTCRayN_tfar(args->ray, n, i)) * d;
+    // End caps are hemispheres: the half inside the tube is not a surface.
+    if (glm::dot(x - s.center, s.axis) < 0.0) args->valid[i] = 0;
+  }
+}
+
+}  // namespace ct

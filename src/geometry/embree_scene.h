@@ -1,0 +1,126 @@
+#pragma once
+// TraceableScene on Embree 3.13: one curve geometry per CurveDesc (shared
+// vertex/index buffers from curve_lowering), one sphere geometry for all end
+// caps, kink joints and overlay points, one round-linear geometry for all
+// control polygons and arrow shafts, one cone geometry for all arrow heads,
+// one sphere and one quad geometry for the objects and one triangle geometry
+// per mesh. Hits are reconstructed in double precision (hit_shading in
+// embree_hits.cpp); ray_offset.h explains how secondary rays start.
+
+#include "geometry/curve_buffers.h"
+#include "geometry/embree_handles.h"
+#include "geometry/traceable_scene.h"
+
+#include <glm/vec4.hpp>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace ct {
+
+class EmbreeTraceableScene final : public TraceableScene {
+ public:
+  /// Throws std::invalid_argument for bad scene input (naming the curve or object)
+  /// and std::runtime_error for Embree errors (naming the RTCError).
+  EmbreeTraceableScene(const SceneDesc& desc, const GeometryOptions& options,
+                       const std::function<void(const std::string&)>& warn);
+
+  bool intersect(const Ray& ray, SurfaceHit& hit) const override;
+  bool occluded(const Ray& ray) const override;
+  Ray spawnRay(const SurfaceHit& from, const Vec3f& dir, float tfar) const override;
+  Ray spawnRayTo(const SurfaceHit& from, const Vec3f& to) const override;
+  Aabb bounds() const override { return m_bounds; }
+  const BuildStats& stats() const override { return m_stats; }
+
+  /// The lowered buffers of SceneDesc::curves[curve] (tests, benchmarks).
+  const CurveBuffers& curveBuffers(std::size_t curve) const { return m_curves.at(curve); }
+  /// The flat-curve tessellation rate chosen for a curve (0 unless its style is Flat).
+  int tessellationRate(std::size_t curve) const { return m_curveInfo.at(curve).tessellationRate; }
+
+ private:
+  enum class GeomKind : std::uint8_t { Curve, AuxSpheres, OverlayLines, OverlayCones, ObjectSpheres, Quads, Mesh };
+  struct GeomInfo {
+    GeomKind kind;
+    std::uint32_t index;  ///< curve index (Curve) or mesh index (Mesh)
+  };
+  struct CurveInfo {
+    int material = 0;
+    int tessellationRate = 0;
+    float flatMargin = 0.0f;  ///< flat curves: chord deviation added to the spawn offset
+  };
+  /// A sphere belonging to a curve: end cap (a hemisphere facing `axis`), kink
+  /// joint or overlay point (full spheres, axis = 0).
+  struct AuxSphere {
+    Vec3 center{0.0};
+    double radius = 0.0;
+    Vec3 axis{0.0};
+    Vec3 tangent{0.0};  ///< curve tangent for caps and joints
+    std::uint32_t curveIndex = 0;
+    double param = 0.0;
+    int material = 0;
+    bool overlay = false;
+  };
+  /// One linear segment of an overlay tube or cone.
+  struct LineRecord {
+    std::uint32_t curveIndex = 0;
+    double t0 = 0.0;
+    double t1 = 0.0;
+    int material = -1;
+  };
+  struct ObjectPrim {
+    std::uint32_t objectIndex = 0;
+    int material = 0;
+  };
+  struct MeshData {
+    std::vector<glm::vec4> vertices;  ///< xyz + padding
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    ObjectPrim prim;
+  };
+  /// Segments of linear geometry sharing one Embree geometry.
+  struct LineSet {
+    std::vector<glm::vec4> vertices;
+    std::vector<std::uint32_t> indices;
+    std::vector<std::uint8_t> flags;
+    std::vector<LineRecord> records;
+  };
+
+  // Build (embree_scene.cpp).
+  void lowerCurves(const SceneDesc& desc, const GeometryOptions& options,
+                   const std::function<void(const std::string&)>& warn);
+  void addCurveSpheres(const SceneDesc& desc);
+  void addOverlays(const SceneDesc& desc);
+  void addObjects(const SceneDesc& desc);
+  void commitGeometries();
+  std::uint32_t attach(RTCGeometry g, GeomKind kind, std::uint32_t index);
+  static void auxSphereFilter(const RTCFilterFunctionNArguments* args);
+
+  // Hits (embree_hits.cpp).
+  void fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceHit& hit) const;
+  void fillCurveHit(const CurveBuffers& b, std::uint32_t prim, double u, const Vec3& x, const Vec3& d,
+                    const Vec3& ng, SurfaceHit& hit) const;
+
+  EmbreeErrorLog m_errors;  // first member: outlives the device that calls it
+  DeviceRef m_device;
+  SceneRef m_scene;
+  std::vector<GeomInfo> m_geoms;  ///< indexed by geomID
+
+  std::vector<CurveBuffers> m_curves;
+  std::vector<CurveInfo> m_curveInfo;
+  std::vector<glm::vec4> m_auxVertices;
+  std::vector<AuxSphere> m_aux;
+  LineSet m_lines;  ///< round linear: control polygons, arrow shafts
+  LineSet m_cones;  ///< cone linear: arrow heads
+  std::vector<glm::vec4> m_sphereVertices;
+  std::vector<ObjectPrim> m_spherePrims;
+  std::vector<glm::vec4> m_quadVertices;
+  std::vector<std::array<std::uint32_t, 4>> m_quadIndices;
+  std::vector<ObjectPrim> m_quadPrims;
+  std::vector<MeshData> m_meshes;
+
+  Aabb m_bounds;
+  float m_sceneScale = 0.0f;
+  BuildStats m_stats;
+};
+
+}  // namespace ct

@@ -1,0 +1,40 @@
+#pragma once
+// Pixel reconstruction filters, used by filter importance sampling: each
+// pixel draws its own sample positions from the filter's shape around its
+// centre, so a pixel's value depends only on its own samples (deterministic
+// for any tiling) and no splatting into neighbours is needed.
+
+#include "scene/scene_desc.h"
+
+#include "render/sampling.h"
+
+#include <glm/vec2.hpp>
+
+namespace ct {
+
+/// A separable, non-negative filter f(x) f(y) on [-radius, radius]^2 (pixels).
+class PixelFilter2D {
+ public:
+  /// Box uses radius 0.5 whatever `radius` says; Gaussian has sigma = radius / 3 and is shifted
+  /// down to reach 0 at the radius; Blackman-Harris is the 4-term window spanning [-radius, radius].
+  PixelFilter2D(PixelFilter type, double radius);
+
+  /// 1D filter value at offset x (pixels).
+  float evaluate1D(float x) const;
+  float evaluate(glm::vec2 offset) const { return evaluate1D(offset.x) * evaluate1D(offset.y); }
+
+  /// Offset from the pixel centre distributed approximately like the filter;
+  /// weight = f / pdf (up to a constant, exactly 1 for the box). Pixels average
+  /// sum(weight * L) / sum(weight).
+  glm::vec2 sample(glm::vec2 u, float& weight) const;
+
+  float radius() const { return m_radius; }
+  PixelFilter type() const { return m_type; }
+
+ private:
+  PixelFilter m_type;
+  float m_radius;
+  Distribution1D m_table;  ///< tabulated f over [-radius, radius]
+};
+
+}  // namespace ct

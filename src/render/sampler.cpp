@@ -1,0 +1,85 @@
+#include "render/sampler.h"
+
+namespace ct {
+
+std::uint64_t mix64(std::uint64_t x) {
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return x;
+}
+
+std::uint64_t hashValues(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d) {
+  // Each step mixes the running state with the next value and a distinct odd
+  // constant, so permuted arguments give different hashes.
+  std::uint64_t h = mix64(a + 0x9e3779b97f4a7c15ULL);
+  h = mix64(h ^ (b + 0xd1b54a32d192ed03ULL));
+  h = mix64(h ^ (c + 0x8cb92ba72f3d8dd7ULL));
+  h = mix64(h ^ (d + 0xabc98388fb8fac03ULL));
+  return h;
+}
+
+std::uint32_t reverseBits32(std::uint32_t v) {
+  v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+  v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+  v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
+  v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
+  return (v >> 16) | (v << 16);
+}
+
+std::uint32_t owenScramble(std::uint32_t v, std::uint32_t seed) {
+  // In bit-reversed order the most significant digit becomes bit 0. Adding a
+  // value and xoring with v times an even constant only ever lets lower bits
+  // influence higher ones, i.e. (after reversing back) each digit is permuted
+  // depending only on the digits above it: a nested uniform scramble.
+  v = reverseBits32(v);
+  v += seed;
+  v ^= v * 0x6c50b47cu;
+  v ^= v * 0xb82f1e52u;
+  v ^= v * 0xc7afe638u;
+  v ^= v * 0x8d22f6e6u;
+  return reverseBits32(v);
+}
+
+std::uint32_t sobolDim1(std::uint32_t index) {
+  // Direction numbers of the second Sobol dimension: v_0 = 2^31, v_{k+1} = v_k ^ (v_k >> 1).
+  std::uint32_t result = 0;
+  for (std::uint32_t v = 1u << 31; index != 0; index >>= 1, v ^= v >> 1) {
+    if (index & 1u) result ^= v;
+  }
+  return result;
+}
+
+float toUnitFloat(std::uint32_t v) { return static_cast<float>(v >> 8) * 0x1.0p-24f; }
+
+PixelSampler::PixelSampler(std::uint64_t seed, int x, int y, int sampleIndex)
+    : m_pixelKey(hashValues(seed, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), 0x5a3f)),
+      m_index(static_cast<std::uint32_t>(sampleIndex)) {}
+
+glm::vec2 PixelSampler::next2D() {
+  const std::uint64_t h = hashValues(m_pixelKey, m_dimension, 0x2d);
+  m_dimension += 2;
+  const auto shuffleSeed = static_cast<std::uint32_t>(h);
+  const auto seedX = static_cast<std::uint32_t>(h >> 32);
+  const auto seedY = static_cast<std::uint32_t>(mix64(h) >> 32);
+  // Scrambling the index as a number flips bit j depending only on bits
+  // above j, so each aligned block of 2^k indices maps onto an aligned block:
+  // the first 2^k samples of a pixel stay a scrambled (0,2)-net.
+  const std::uint32_t index = owenScramble(m_index, shuffleSeed);
+  const std::uint32_t sx = owenScramble(reverseBits32(index), seedX);
+  const std::uint32_t sy = owenScramble(sobolDim1(index), seedY);
+  return {toUnitFloat(sx), toUnitFloat(sy)};
+}
+
+float PixelSampler::next1D() {
+  const std::uint64_t h = hashValues(m_pixelKey, m_dimension, 0x1d);
+  m_dimension += 1;
+  const auto shuffleSeed = static_cast<std::uint32_t>(h);
+  const auto seedX = static_cast<std::uint32_t>(h >> 32);
+  const std::uint32_t index = owenScramble(m_index, shuffleSeed);
+  return toUnitFloat(owenScramble(reverseBits32(index), seedX));
+}
+
+}  // namespace ct

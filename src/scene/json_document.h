@@ -1,0 +1,62 @@
+#pragma once
+// INTERNAL to src/scene (includes nlohmann/json.hpp; never include it from a
+// public header). A parsed JSON document that remembers where every value and
+// every object key came from, so that semantic errors found later can print
+// `file:line:col: /json/pointer: message`.
+
+#include "scene/scene_parser.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace ct::json {
+
+/// Keys keep their file order, so errors and materials come out in the order written.
+using Json = nlohmann::ordered_json;
+
+/// Escapes one JSON pointer reference token ("~" -> "~0", "/" -> "~1").
+std::string escapeToken(std::string_view token);
+
+class Document {
+ public:
+  /// Parses `text` (// and /* */ comments allowed), recording the location of every
+  /// value and key. Throws SceneError with line and column on syntax errors,
+  /// number overflow and duplicate keys.
+  Document(std::string text, std::string file);
+
+  const std::string& file() const { return m_file; }
+  const Json& root() const { return m_root; }
+
+  /// Where the value at `pointer` starts; line 0 when unknown (e.g. set by --set).
+  SourceLoc valueLoc(const std::string& pointer) const;
+  /// Where the key of the object member at `pointer` starts (falls back to the value).
+  SourceLoc keyLoc(const std::string& pointer) const;
+  /// True when the value at pointer, or one of its parents, was replaced by an override.
+  bool fromOverride(const std::string& pointer) const;
+
+  /// Applies `--set pointer=value` (value parsed as JSON, else taken as a string),
+  /// creating missing object members on the way; "-" appends to an array.
+  void applyOverride(const SceneOverride& o);
+
+  /// Throws SceneError at the value (or key) at pointer.
+  [[noreturn]] void fail(const std::string& pointer, const std::string& message,
+                         bool atKey = false) const;
+
+ private:
+  friend class LocatingSax;
+  SourceLoc locFromOffset(const std::string& pointer, std::size_t offset) const;
+
+  std::string m_file;
+  std::string m_text;
+  std::vector<std::size_t> m_lineStarts;
+  Json m_root;
+  std::unordered_map<std::string, std::uint32_t> m_valueOffsets;
+  std::unordered_map<std::string, std::uint32_t> m_keyOffsets;
+  std::unordered_set<std::string> m_overridden;
+};
+
+}  // namespace ct::json

@@ -1,0 +1,438 @@
+// The scene file's top level: camera, film, integrator, background, lights,
+// materials, objects (curves are in curve_parser.cpp). Every key of every
+// object is checked; docs/scene-format.md documents each with its default.
+
+#include "scene/scene_parser.h"
+
+#include "curves/check.h"
+#include "scene/curve_parser.h"
+#include "scene/json_document.h"
+#include "scene/json_reader.h"
+#include "scene/obj_reader.h"
+#include "scene/suggest.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+namespace ct {
+
+namespace {
+
+std::string formatError(const SourceLoc& loc, const std::string& message) {
+  std::string s = loc.file.empty() ? std::string("<scene>") : loc.file;
+  if (loc.line > 0) s += ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column);
+  s += ": ";
+  if (!loc.path.empty()) s += loc.path + ": ";
+  return s + message;
+}
+
+}  // namespace
+
+SceneError::SceneError(SourceLoc loc, const std::string& message)
+    : std::runtime_error(formatError(loc, message)), m_loc(std::move(loc)), m_detail(message) {}
+
+SceneOverride parseSceneOverride(const std::string& argument) {
+  const std::size_t eq = argument.find('=');
+  if (eq == std::string::npos)
+    throw SceneError(SourceLoc{"--set", "", 0, 0},
+                     "expected /json/pointer=value, got `" + argument + "`");
+  return SceneOverride{argument.substr(0, eq), argument.substr(eq + 1)};
+}
+
+namespace {
+
+using json::Node;
+using json::ObjectReader;
+
+// Limits that fail early, before allocations that large input would cause.
+constexpr std::int64_t kMaxResolution = 16384;
+constexpr std::int64_t kMaxPixels = 8192LL * 8192LL;
+constexpr std::int64_t kMaxSpp = 1 << 16;
+constexpr std::int64_t kMaxDepth = 1024;
+constexpr std::size_t kMaxCurves = 1'000'000;
+constexpr std::size_t kMaxObjects = 100'000;
+constexpr std::size_t kMaxLights = 10'000;
+constexpr std::size_t kMaxMaterials = 10'000;
+constexpr std::size_t kMaxOutputs = 64;
+constexpr std::uintmax_t kMaxFileBytes = 512u * 1024u * 1024u;
+
+/// Everything the section parsers share.
+struct Context {
+  const json::Document& doc;
+  std::filesystem::path baseDir;  ///< relative file names are resolved against the scene's folder
+  std::vector<std::string> materialNames;
+
+  std::string resolve(const std::string& file) const {
+    const std::filesystem::path p(file);
+    return (p.is_absolute() ? p : (baseDir / p)).lexically_normal().string();
+  }
+
+  int material(const Node& n) const {
+    const std::string name = n.string();
+    for (std::size_t i = 0; i < materialNames.size(); ++i)
+      if (materialNames[i] == name) return static_cast<int>(i);
+    n.fail("unknown material `" + name + "`" + didYouMean(name, materialNames) + " (defined: " +
+           quotedList(materialNames, ", ") + ")");
+  }
+};
+
+Vec3 nonZero(const Node& n, const char* what) {
+  const Vec3 v = n.vec3();
+  if (glm::length(v) == 0.0) n.fail(std::string(what) + " must be a non-zero vector");
+  return v;
+}
+
+CameraDesc parseCamera(const Node& n) {
+  const ObjectReader r(n, {"type", "eye", "look_at", "up", "fov", "height", "aperture",
+                           "focus_distance"},
+                       "the camera");
+  CameraDesc c;
+  c.type = static_cast<CameraDesc::Type>(
+      r.choice("type", {"perspective", "orthographic"}, 0, "camera type"));
+  c.eye = r.vec3("eye", c.eye);
+  c.lookAt = r.vec3("look_at", c.lookAt);
+  if (auto up = r.get("up")) c.up = nonZero(*up, "`up`");
+  if (auto fov = r.get("fov")) {
+    c.fov = fov->number();
+    if (!(c.fov > 0.0 && c.fov < 180.0))
+      fov->fail("a field of view must be between 0 and 180 degrees (exclusive), got " +
+                std::to_string(c.fov));
+  }
+  if (auto h = r.get("height")) c.height = h->positive();
+  c.aperture = r.number("aperture", c.aperture, 0.0);
+  c.focusDistance = r.number("focus_distance", c.focusDistance, 0.0);
+  const Vec3 view = c.lookAt - c.eye;
+  if (glm::length(view) == 0.0) {
+    const Node at = r.has("look_at") ? r.require("look_at") : n;
+    at.fail("`look_at` must differ from `eye`");
+  }
+  if (glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) < 1e-9) {
+    const Node at = r.has("up") ? r.require("up") : n;
+    at.fail("`up` must not be parallel to the viewing direction (look_at - eye)");
+  }
+  return c;
+}
+
+FilmDesc parseFilm(const Node& n) {
+  const ObjectReader r(n, {"resolution", "spp", "seed", "exposure", "tonemap", "transparent",
+                           "filter", "filter_radius", "outputs", "aovs", "half_float"},
+                       "the film");
+  FilmDesc f;
+  if (auto res = r.get("resolution")) {
+    res->requireArray(2, 2);
+    f.width = static_cast<int>(res->at(0).integer(1, kMaxResolution));
+    f.height = static_cast<int>(res->at(1).integer(1, kMaxResolution));
+    if (static_cast<std::int64_t>(f.width) * f.height > kMaxPixels)
+      res->fail("a " + std::to_string(f.width) + "x" + std::to_string(f.height) +
+                " film has too many pixels (at most " + std::to_string(kMaxPixels) + ")");
+  }
+  f.spp = static_cast<int>(r.integer("spp", f.spp, 1, kMaxSpp));
+  if (auto seed = r.get("seed")) f.seed = seed->unsignedInteger();
+  f.exposure = r.number("exposure", f.exposure, -64.0, 64.0);
+  f.tonemap = static_cast<Tonemap>(r.choice("tonemap", {"none", "clamp", "filmic"}, 2, "tone mapping"));
+  f.transparent = r.boolean("transparent", f.transparent);
+  f.filter = static_cast<PixelFilter>(
+      r.choice("filter", {"box", "gaussian", "blackman_harris"}, 2, "pixel filter"));
+  f.filterRadius = f.filter == PixelFilter::Box ? 0.5 : 1.5;
+  if (auto fr = r.get("filter_radius")) f.filterRadius = fr->positive(16.0);
+  if (auto out = r.get("outputs")) {
+    if (out->isString()) {
+      f.outputs.push_back(out->string());
+    } else {
+      out->requireArray(0, kMaxOutputs);
+      for (std::size_t i = 0; i < out->size(); ++i) f.outputs.push_back(out->at(i).string());
+    }
+    for (std::size_t i = 0; i < f.outputs.size(); ++i)
+      if (f.outputs[i].empty()) (out->isString() ? *out : out->at(i)).fail("empty output file name");
+  }
+  if (auto aovs = r.get("aovs")) {
+    aovs->requireArray(0, 16);
+    for (std::size_t i = 0; i < aovs->size(); ++i) {
+      const auto a = static_cast<Aov>(aovs->at(i).choice(
+          {"depth", "normal", "albedo", "curve_id", "t", "variance"}, "AOV"));
+      if (std::find(f.aovs.begin(), f.aovs.end(), a) != f.aovs.end())
+        aovs->at(i).fail("this AOV is listed twice");
+      f.aovs.push_back(a);
+    }
+  }
+  f.halfFloat = r.boolean("half_float", f.halfFloat);
+  return f;
+}
+
+IntegratorDesc parseIntegrator(const Node& n) {
+  const ObjectReader r(n, {"type", "max_depth", "debug", "ao_distance"}, "the integrator");
+  IntegratorDesc d;
+  d.type = static_cast<IntegratorDesc::Type>(
+      r.choice("type", {"path", "ao", "debug"}, 0, "integrator type"));
+  d.maxDepth = static_cast<int>(r.integer("max_depth", d.maxDepth, 0, kMaxDepth));
+  d.debug = static_cast<IntegratorDesc::Debug>(r.choice(
+      "debug", {"normal", "curve_id", "t", "speed", "curvature"}, 0, "debug mode"));
+  if (auto ao = r.get("ao_distance")) d.aoDistance = ao->positive();
+  return d;
+}
+
+const std::vector<std::string> kLightTypes = {"distant", "point", "sphere",
+                                              "quad",    "sky",   "environment"};
+const std::vector<std::vector<std::string>> kLightKeys = {
+    {"direction", "angle"},
+    {"position"},
+    {"position", "radius"},
+    {"position", "edge1", "edge2"},
+    {"horizon_color", "zenith_color"},
+    {"file", "rotation"},
+};
+
+LightDesc parseLight(const Node& n, const Context& ctx, std::size_t defaultType = SIZE_MAX) {
+  n.requireObject();
+  LightDesc l;
+  l.loc = n.loc();
+  std::size_t type = defaultType;
+  if (auto it = n.json().find("type"); it != n.json().end()) {
+    type = Node(n.document(), *it, n.pointer() + "/type").choice(kLightTypes, "light type");
+  } else if (type == SIZE_MAX) {
+    n.fail("missing key `type` (one of " + quotedList(kLightTypes) + ")");
+  }
+  std::vector<std::string> allowed = {"type", "color", "intensity"};
+  allowed.insert(allowed.end(), kLightKeys[type].begin(), kLightKeys[type].end());
+  std::vector<std::string> foreign;
+  for (const auto& keys : kLightKeys)
+    for (const auto& k : keys)
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) foreign.push_back(k);
+  const ObjectReader r(n, allowed, "a `" + kLightTypes[type] + "` light", foreign);
+
+  l.type = static_cast<LightDesc::Type>(type);
+  l.color = r.color("color", l.color);
+  l.intensity = r.number("intensity", l.intensity, 0.0);
+  switch (l.type) {
+    case LightDesc::Type::Distant:
+      if (auto d = r.get("direction")) l.direction = glm::normalize(nonZero(*d, "`direction`"));
+      l.angle = r.number("angle", l.angle, 0.0, 180.0);
+      break;
+    case LightDesc::Type::Point: l.position = r.vec3("position", l.position); break;
+    case LightDesc::Type::Sphere:
+      l.position = r.vec3("position", l.position);
+      if (auto rad = r.get("radius")) l.radius = rad->positive();
+      break;
+    case LightDesc::Type::Quad: {
+      l.position = r.vec3("position", l.position);
+      if (auto e = r.get("edge1")) l.edge1 = nonZero(*e, "`edge1`");
+      if (auto e = r.get("edge2")) l.edge2 = nonZero(*e, "`edge2`");
+      if (glm::length(glm::cross(l.edge1, l.edge2)) == 0.0)
+        n.fail("a quad light's `edge1` and `edge2` must not be parallel");
+      break;
+    }
+    case LightDesc::Type::Sky:
+      l.horizonColor = r.color("horizon_color", l.horizonColor);
+      l.zenithColor = r.color("zenith_color", l.zenithColor);
+      break;
+    case LightDesc::Type::Environment: {
+      const Node file = r.require("file");
+      l.file = ctx.resolve(file.string());
+      if (!std::filesystem::is_regular_file(l.file))
+        file.fail("environment map `" + file.string() + "` not found (looked for " + l.file + ")");
+      l.rotation = r.number("rotation", l.rotation);
+      break;
+    }
+  }
+  return l;
+}
+
+const std::vector<std::string> kMaterialTypes = {"diffuse", "conductor", "plastic", "emissive"};
+const std::vector<std::vector<std::string>> kMaterialKeys = {
+    {}, {"roughness"}, {"roughness", "ior"}, {"emission"}};
+
+MaterialDesc parseMaterial(const Node& n, const std::string& name) {
+  n.requireObject();
+  std::size_t type = 0;
+  if (auto it = n.json().find("type"); it != n.json().end())
+    type = Node(n.document(), *it, n.pointer() + "/type").choice(kMaterialTypes, "material type");
+  std::vector<std::string> allowed = {"type", "color"};
+  allowed.insert(allowed.end(), kMaterialKeys[type].begin(), kMaterialKeys[type].end());
+  std::vector<std::string> foreign;
+  for (const auto& keys : kMaterialKeys)
+    for (const auto& k : keys)
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) foreign.push_back(k);
+  const ObjectReader r(n, allowed, "a `" + kMaterialTypes[type] + "` material", foreign);
+  MaterialDesc m;
+  m.name = name;
+  m.type = static_cast<MaterialDesc::Type>(type);
+  m.color = r.color("color", m.color);
+  m.roughness = r.number("roughness", m.roughness, 0.0, 1.0);
+  m.ior = r.number("ior", m.ior, 1.0, 4.0);
+  m.emission = r.number("emission", m.emission, 0.0);
+  return m;
+}
+
+/// Index 0 is always the material named "default": the file's, or diffuse 0.8.
+std::vector<MaterialDesc> parseMaterials(const std::optional<Node>& n) {
+  std::vector<MaterialDesc> materials(1);
+  materials[0].name = "default";
+  if (!n) return materials;
+  n->requireObject();
+  if (n->json().size() > kMaxMaterials)
+    n->fail("too many materials: at most " + std::to_string(kMaxMaterials));
+  for (const auto& [name, value] : n->json().items()) {
+    const Node m(n->document(), value, n->pointer() + "/" + json::escapeToken(name));
+    if (name.empty()) n->document().fail(m.pointer(), "a material name must not be empty", true);
+    if (name == "default")
+      materials[0] = parseMaterial(m, name);
+    else
+      materials.push_back(parseMaterial(m, name));
+  }
+  return materials;
+}
+
+const std::vector<std::string> kObjectTypes = {"sphere", "quad", "mesh"};
+const std::vector<std::vector<std::string>> kObjectKeys = {
+    {"center", "radius"}, {"corner", "edge1", "edge2"}, {"file", "transform"}};
+
+ObjectDesc parseObject(const Node& n, const Context& ctx) {
+  n.requireObject();
+  const auto it = n.json().find("type");
+  if (it == n.json().end()) n.fail("missing key `type` (one of " + quotedList(kObjectTypes) + ")");
+  const std::size_t type =
+      Node(n.document(), *it, n.pointer() + "/type").choice(kObjectTypes, "object type");
+  std::vector<std::string> allowed = {"type", "material"};
+  allowed.insert(allowed.end(), kObjectKeys[type].begin(), kObjectKeys[type].end());
+  std::vector<std::string> foreign;
+  for (const auto& keys : kObjectKeys)
+    for (const auto& k : keys)
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) foreign.push_back(k);
+  const ObjectReader r(n, allowed, "a `" + kObjectTypes[type] + "` object", foreign);
+
+  ObjectDesc o;
+  o.loc = n.loc();
+  o.type = static_cast<ObjectDesc::Type>(type);
+  if (auto m = r.get("material")) o.material = ctx.material(*m);
+  switch (o.type) {
+    case ObjectDesc::Type::Sphere:
+      o.center = r.point("center", o.center);
+      if (auto rad = r.get("radius")) o.radius = rad->positive();
+      break;
+    case ObjectDesc::Type::Quad:
+      o.corner = r.vec3("corner", o.corner);
+      if (auto e = r.get("edge1")) o.edge1 = nonZero(*e, "`edge1`");
+      if (auto e = r.get("edge2")) o.edge2 = nonZero(*e, "`edge2`");
+      if (glm::length(glm::cross(o.edge1, o.edge2)) == 0.0)
+        n.fail("a quad's `edge1` and `edge2` must not be parallel");
+      break;
+    case ObjectDesc::Type::Mesh: {
+      const Node file = r.require("file");
+      const std::string name = file.string();
+      const std::string path = ctx.resolve(name);
+      if (!std::filesystem::is_regular_file(path))
+        file.fail("mesh file `" + name + "` not found (looked for " + path + ")");
+      TriangleMesh mesh;
+      try {
+        mesh = readObj(path);
+      } catch (const ObjError& e) {
+        file.fail(std::string("in mesh file `") + name + "`: " + e.what());
+      }
+      if (mesh.triangles.empty()) file.fail("mesh file `" + name + "` has no faces");
+      if (auto t = r.get("transform")) {
+        const Affine a = json::parseTransform(*t);
+        for (Vec3& v : mesh.vertices) v = a.applyPoint(v);
+      }
+      o.vertices = std::move(mesh.vertices);
+      o.triangles = std::move(mesh.triangles);
+      break;
+    }
+  }
+  return o;
+}
+
+void parseCurves(const Node& n, const Context& ctx, SceneDesc& scene) {
+  n.requireArray(0, kMaxCurves);
+  std::unordered_map<std::string, std::size_t> names;
+  scene.curves.reserve(n.size());
+  const json::MaterialResolver materials = [&ctx](const Node& m) { return ctx.material(m); };
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    CurveDesc c = json::parseCurve(n.at(i), i, materials);
+    auto [it, inserted] = names.emplace(c.name, i);
+    if (!inserted) {
+      const Node at = n.at(i).json().contains("name") ? Node(n.document(), n.at(i).json()["name"],
+                                                             n.at(i).pointer() + "/name")
+                                                      : n.at(i);
+      at.fail("duplicate curve name `" + c.name + "` (also used by " + n.pointer() + "/" +
+              std::to_string(it->second) + ")");
+    }
+    scene.curves.push_back(std::move(c));
+  }
+}
+
+SceneDesc parseDocument(const json::Document& doc) {
+  SceneDesc scene;
+  scene.file = doc.file();
+  Context ctx{doc, std::filesystem::path(doc.file()).parent_path(), {}};
+  const Node root(doc, doc.root(), "");
+  if (root.isArray()) {  // a bare array of curves
+    scene.materials = parseMaterials(std::nullopt);
+    ctx.materialNames = {"default"};
+    parseCurves(root, ctx, scene);
+    return scene;
+  }
+  if (!root.isObject()) root.fail("expected a scene object (or an array of curves), got " + root.describe());
+  const ObjectReader r(root, {"camera", "film", "integrator", "background", "lights", "materials",
+                              "curves", "objects"},
+                       "the scene");
+  scene.materials = parseMaterials(r.get("materials"));
+  for (const MaterialDesc& m : scene.materials) ctx.materialNames.push_back(m.name);
+  if (auto c = r.get("camera")) scene.camera = parseCamera(*c);
+  if (auto f = r.get("film")) scene.film = parseFilm(*f);
+  if (auto i = r.get("integrator")) scene.integrator = parseIntegrator(*i);
+  if (auto b = r.get("background")) {
+    if (b->isObject()) {
+      // A sky or environment written as the background is shorthand for that light.
+      LightDesc sky = parseLight(*b, ctx, 4);
+      if (sky.type != LightDesc::Type::Sky && sky.type != LightDesc::Type::Environment)
+        b->fail("a background object must be a `sky` or `environment` light");
+      scene.lights.push_back(std::move(sky));
+    } else {
+      scene.background = b->color();
+    }
+  }
+  if (auto l = r.get("lights")) {
+    l->requireArray(0, kMaxLights);
+    for (std::size_t i = 0; i < l->size(); ++i) scene.lights.push_back(parseLight(l->at(i), ctx));
+  }
+  if (auto c = r.get("curves")) parseCurves(*c, ctx, scene);
+  if (auto o = r.get("objects")) {
+    o->requireArray(0, kMaxObjects);
+    for (std::size_t i = 0; i < o->size(); ++i) scene.objects.push_back(parseObject(o->at(i), ctx));
+  }
+  return scene;
+}
+
+}  // namespace
+
+SceneDesc parseScene(const std::string& text, const std::string& path,
+                     const std::vector<SceneOverride>& overrides) {
+  json::Document doc(text, path);
+  for (const SceneOverride& o : overrides) doc.applyOverride(o);
+  return parseDocument(doc);
+}
+
+SceneDesc loadScene(const std::string& path, const std::vector<SceneOverride>& overrides) {
+  const SourceLoc where{path, "", 0, 0};
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw SceneError(where, "scene file not found");
+  if (std::filesystem::is_directory(path, ec)) throw SceneError(where, "is a directory, not a scene file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes)
+    throw SceneError(where, "scene file is too large (" + std::to_string(size) + " bytes, at most " +
+                                std::to_string(kMaxFileBytes) + ")");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(where, std::string("cannot open scene file: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScene(text.str(), path, overrides);
+}
+
+}  // namespace ct

@@ -1,0 +1,222 @@
+// image_io: round trips through OIIO, atomic writes, errors naming the file.
+#include "image/image_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A fresh empty directory per test, removed afterwards.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag) {
+    m_path = fs::temp_directory_path() / ("ct_image_io_" + tag + "_" + std::to_string(::getpid()));
+    fs::remove_all(m_path);
+    fs::create_directories(m_path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::permissions(m_path, fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(m_path, ec);
+  }
+  fs::path operator/(const std::string& name) const { return m_path / name; }
+  const fs::path& path() const { return m_path; }
+  std::size_t entryCount() const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(m_path), fs::directory_iterator()));
+  }
+
+ private:
+  fs::path m_path;
+};
+
+ct::Image randomImage(int w, int h, std::vector<std::string> channels, unsigned seed, float lo, float hi) {
+  ct::Image img;
+  img.width = w;
+  img.height = h;
+  img.channels = std::move(channels);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> dist(lo, hi);
+  img.pixels.resize(static_cast<std::size_t>(w) * h * img.channels.size());
+  for (float& v : img.pixels) v = dist(rng);
+  return img;
+}
+
+bool runningAsRoot() { return ::geteuid() == 0; }
+
+}  // namespace
+
+TEST(ImageIo, ExrFloatRoundTripIsExactWithAllChannels) {
+  TempDir dir("exrfloat");
+  const ct::Image img = randomImage(7, 5, {"R", "G", "B", "A", "Z", "curve_id"}, 1, -3.0f, 1000.0f);
+  ct::WriteOptions opt;
+  opt.halfFloat = false;
+  ct::writeImage((dir / "a.exr").string(), img, opt);
+  const ct::Image back = ct::readImage((dir / "a.exr").string());
+  ASSERT_EQ(back.width, 7);
+  ASSERT_EQ(back.height, 5);
+  ASSERT_EQ(back.channelCount(), 6);
+  // OpenEXR stores channels sorted by name; compare through the names.
+  for (const std::string& name : img.channels) {
+    const int ci = img.channelIndex(name);
+    const int cb = back.channelIndex(name);
+    ASSERT_GE(cb, 0) << name;
+    for (int y = 0; y < 5; ++y)
+      for (int x = 0; x < 7; ++x) EXPECT_EQ(back.at(x, y, cb), img.at(x, y, ci)) << name << " " << x << "," << y;
+  }
+}
+
+TEST(ImageIo, ExrHalfRoundTripWithinHalfPrecision) {
+  TempDir dir("exrhalf");
+  const ct::Image img = randomImage(4, 3, {"R", "G", "B"}, 2, 0.0f, 4.0f);
+  ct::writeImage((dir / "h.exr").string(), img);
+  const ct::Image back = ct::readImage((dir / "h.exr").string());
+  for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+    // half has an 11-bit significand: relative error <= 2^-11.
+    EXPECT_NEAR(back.pixels[i], img.pixels[i], std::abs(img.pixels[i]) * (1.0f / 2048.0f) + 1e-7f);
+    EXPECT_NE(back.pixels[i], img.pixels[i] + 1.0f);
+  }
+}
+
+TEST(ImageIo, PngIsEightBitOfFirstFourChannels) {
+  TempDir dir("png");
+  ct::Image img = randomImage(6, 4, {"R", "G", "B", "A", "Z"}, 3, -0.2f, 1.2f);
+  ct::writeImage((dir / "p.png").string(), img);
+  const ct::Image back = ct::readImage((dir / "p.png").string());
+  ASSERT_EQ(back.channelCount(), 4);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 6; ++x)
+      for (int c = 0; c < 4; ++c) {
+        const float v = std::clamp(img.at(x, y, c), 0.0f, 1.0f);
+        // 8-bit quantization: nearest of 256 levels, independently computed here.
+        const float expected = std::round(v * 255.0f) / 255.0f;
+        EXPECT_NEAR(back.at(x, y, c), expected, 0.5f / 255.0f + 1e-6f) << x << "," << y << "," << c;
+      }
+}
+
+TEST(ImageIo, MetadataRoundTripsInExrAndPng) {
+  TempDir dir("meta");
+  const ct::Image img = randomImage(2, 2, {"R", "G", "B"}, 4, 0.0f, 1.0f);
+  ct::WriteOptions opt;
+  opt.metadata = {{"curvetrace:spp", "16"}, {"curvetrace:isa", "AVX2"}};
+  ct::writeImage((dir / "m.exr").string(), img, opt);
+  ct::writeImage((dir / "m.png").string(), img, opt);
+  for (const char* name : {"m.exr", "m.png"}) {
+    EXPECT_EQ(ct::readImageAttribute((dir / name).string(), "curvetrace:spp"), "16") << name;
+    EXPECT_EQ(ct::readImageAttribute((dir / name).string(), "curvetrace:isa"), "AVX2") << name;
+    EXPECT_EQ(ct::readImageAttribute((dir / name).string(), "curvetrace:absent"), "") << name;
+  }
+}
+
+TEST(ImageIo, WriteLeavesNoTemporaryFiles) {
+  TempDir dir("notemp");
+  const ct::Image img = randomImage(3, 3, {"R", "G", "B"}, 5, 0.0f, 1.0f);
+  ct::writeImage((dir / "x.exr").string(), img);
+  ct::writeImage((dir / "x.png").string(), img);
+  ct::writeImage((dir / "x.exr").string(), img);  // overwrite in place
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"x.exr", "x.png"}));
+}
+
+TEST(ImageIo, FailedWriteLeavesOldFileAndNoDebris) {
+  TempDir dir("failwrite");
+  const ct::Image good = randomImage(3, 3, {"R", "G", "B"}, 6, 0.0f, 1.0f);
+  const std::string target = (dir / "keep.exr").string();
+  ct::writeImage(target, good);
+  const auto sizeBefore = fs::file_size(target);
+  ct::Image bad = good;
+  bad.pixels.pop_back();  // inconsistent buffer: rejected before anything is written
+  EXPECT_THROW(ct::writeImage(target, bad), ct::ImageError);
+  EXPECT_EQ(fs::file_size(target), sizeBefore);
+  EXPECT_EQ(ct::readImage(target).pixels.size(), good.pixels.size());
+  EXPECT_EQ(dir.entryCount(), 1u);
+  // Unknown extension: no writer, nothing created.
+  EXPECT_THROW(ct::writeImage((dir / "x.nosuchformat").string(), good), ct::ImageError);
+  EXPECT_EQ(dir.entryCount(), 1u);
+}
+
+TEST(ImageIo, UnwritableDirectoryThrowsNamingFileAndCreatesNothing) {
+  TempDir dir("ro");
+  const fs::path sub = dir / "ro";
+  fs::create_directories(sub);
+  fs::permissions(sub, fs::perms::owner_read | fs::perms::owner_exec, fs::perm_options::replace);
+  const ct::Image img = randomImage(3, 3, {"R", "G", "B"}, 7, 0.0f, 1.0f);
+  const std::string target = (sub / "out.exr").string();
+  if (runningAsRoot()) {
+    // root ignores permission bits; a missing directory is unwritable for everyone.
+    const std::string missing = (dir / "missing" / "out.exr").string();
+    try {
+      ct::writeImage(missing, img);
+      FAIL() << "expected ImageError";
+    } catch (const ct::ImageError& e) {
+      EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(dir / "missing"));
+  } else {
+    try {
+      ct::writeImage(target, img);
+      FAIL() << "expected ImageError";
+    } catch (const ct::ImageError& e) {
+      EXPECT_NE(std::string(e.what()).find(target), std::string::npos) << e.what();
+    }
+    fs::permissions(sub, fs::perms::owner_all, fs::perm_options::replace);
+    EXPECT_TRUE(fs::is_empty(sub));
+  }
+}
+
+TEST(ImageIo, RenameFailureRemovesTemporary) {
+  // The destination is a non-empty directory: writing the temp works, the rename
+  // fails, and the temporary must be cleaned up.
+  TempDir dir("renamefail");
+  fs::create_directories(dir / "blocker.exr" / "inside");
+  const ct::Image img = randomImage(3, 3, {"R", "G", "B"}, 8, 0.0f, 1.0f);
+  EXPECT_THROW(ct::writeImage((dir / "blocker.exr").string(), img), ct::ImageError);
+  EXPECT_EQ(dir.entryCount(), 1u);
+}
+
+TEST(ImageIo, MissingTruncatedAndNonImageFilesThrowNamingFile) {
+  TempDir dir("badread");
+  const ct::Image img = randomImage(64, 64, {"R", "G", "B", "A"}, 9, 0.0f, 1.0f);
+  const std::string full = (dir / "full.exr").string();
+  ct::WriteOptions opt;
+  opt.halfFloat = false;
+  ct::writeImage(full, img, opt);
+  const auto size = fs::file_size(full);
+  const std::string truncated = (dir / "trunc.exr").string();
+  {
+    std::ifstream in(full, std::ios::binary);
+    std::string bytes(size, '\0');
+    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    std::ofstream out(truncated, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(size / 2));
+  }
+  const std::string text = (dir / "notes.png").string();
+  std::ofstream(text) << "this is not an image\n";
+  const std::string missing = (dir / "missing.exr").string();
+  for (const std::string& p : {truncated, text, missing}) {
+    try {
+      (void)ct::readImage(p);
+      ADD_FAILURE() << "expected ImageError for " << p;
+    } catch (const ct::ImageError& e) {
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ImageIo, ChannelIndexFindsNames) {
+  ct::Image img;
+  img.channels = {"R", "G", "B", "variance.R"};
+  EXPECT_EQ(img.channelIndex("B"), 2);
+  EXPECT_EQ(img.channelIndex("variance.R"), 3);
+  EXPECT_EQ(img.channelIndex("Z"), -1);
+}
