@@ -3,12 +3,14 @@
 #include "curves/bezier.h"
 #include "curves/check.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace ct {
 
@@ -96,6 +98,60 @@ Aabb hullBoundsRefined(const std::vector<Vec3>& points, int levels) {
   return box;
 }
 
+/// One coordinate of a Bezier of degree <= 3 at u, by de Casteljau.
+double bezierCoord(const std::vector<Vec3>& b, int axis, double u) {
+  double c[4];
+  const std::size_t n = b.size();
+  for (std::size_t i = 0; i < n; ++i) c[i] = b[i][axis];
+  for (std::size_t level = 1; level < n; ++level) {
+    for (std::size_t i = 0; i + level < n; ++i) c[i] = (1 - u) * c[i] + u * c[i + 1];
+  }
+  return c[0];
+}
+
+/// Exact box of a piece of degree <= 3: per axis the end values and the values where
+/// the hodograph's coordinate vanishes. Up to the factor n that coordinate is the
+/// Bernstein polynomial with coefficients d_i = b_{i+1} - b_i; in powers of u, for a
+/// cubic (d0 - 2 d1 + d2) u^2 + 2 (d1 - d0) u + d0, for a quadratic (d1 - d0) u + d0.
+Aabb lowDegreeBounds(const std::vector<Vec3>& b) {
+  Aabb box;
+  box.extend(b.front());
+  box.extend(b.back());
+  if (b.size() <= 2) return box;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double d0 = b[1][axis] - b[0][axis];
+    const double d1 = b[2][axis] - b[1][axis];
+    double qa = 0.0, qb = d1 - d0, qc = d0;  // quadratic: hodograph ~ d0 (1-u) + d1 u
+    if (b.size() == 4) {
+      const double d2 = b[3][axis] - b[2][axis];
+      qa = d0 - 2 * d1 + d2;
+      qb = 2 * (d1 - d0);
+    }
+    double roots[2];
+    int count = 0;
+    const double scale = std::abs(qa) + std::abs(qb) + std::abs(qc);
+    if (std::abs(qa) <= 1e-14 * scale) {
+      if (qb != 0.0) roots[count++] = -qc / qb;
+    } else {
+      const double disc = qb * qb - 4 * qa * qc;
+      if (disc >= 0.0) {
+        // The numerically stable pair of quadratic roots.
+        const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+        roots[count++] = q / qa;
+        if (q != 0.0) roots[count++] = qc / q;
+      }
+    }
+    for (int r = 0; r < count; ++r) {
+      if (roots[r] > 0.0 && roots[r] < 1.0) {
+        const double v = bezierCoord(b, axis, roots[r]);
+        box.lo[axis] = std::min(box.lo[axis], v);
+        box.hi[axis] = std::max(box.hi[axis], v);
+      }
+    }
+  }
+  return box;
+}
+
 }  // namespace
 
 double curvature(const Curve& c, double t) {
@@ -139,9 +195,17 @@ Aabb curveBounds(const Curve& c) {
   Aabb box;
   const std::vector<BezierPiece> pieces = c.bezierPieces();
   if (!pieces.empty()) {
-    // Two halvings per piece shrink the hull towards the curve (the hull's excess is
-    // O(h^2) in the piece length) while still containing it.
-    for (const BezierPiece& piece : pieces) box.extend(hullBoundsRefined(piece.points, 2));
+    // Degree <= 3: exact extrema. Higher degrees: two halvings shrink the hull towards the
+    // curve (its excess is O(h^2) in the piece length) while still containing it.
+    for (const BezierPiece& piece : pieces) {
+      box.extend(piece.degree() <= 3 ? lowDegreeBounds(piece.points)
+                                     : hullBoundsRefined(piece.points, 2));
+    }
+    // A few ulps of slack so that rounded evaluations near an extremum stay inside.
+    const Vec3 m = glm::max(glm::abs(box.lo), glm::abs(box.hi));
+    const Vec3 slack = 8.0 * std::numeric_limits<double>::epsilon() * m;
+    box.lo -= slack;
+    box.hi += slack;
     return box;
   }
   // Not polynomial: sample densely; between samples t_i, t_i + h the curve deviates from

@@ -13,8 +13,9 @@ double curvature(const Curve& c, double t);
 double arcLength(const Curve& c, double a, double b, double relTol = 1e-12);
 double arcLength(const Curve& c);
 
-/// A bounding box of the curve: from the Bezier pieces' hulls when polynomial,
-/// otherwise from dense sampling widened by a bound on the chord deviation.
+/// A bounding box of the curve: exact per-axis extrema for Bezier pieces of degree <= 3,
+/// twice-subdivided hulls for higher degrees, otherwise dense sampling widened by a
+/// bound on the chord deviation.
 Aabb curveBounds(const Curve& c);
 
 /// Continuity at one joint: the highest k <= 3 for which the curve is C^k and G^k there

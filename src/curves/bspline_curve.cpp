@@ -17,8 +17,8 @@ std::string degreeName(int degree) { return "degree-" + std::to_string(degree) +
 
 void requireDegree(int degree) {
   if (degree < 1 || degree > kMaxDegree) {
-    throw CurveError("degree", "B-spline degree must be between 1 and 5, got " +
-                                   std::to_string(degree));
+    throw CurveError("degree",
+                     "B-spline degree must be between 1 and 5, got " + std::to_string(degree));
   }
 }
 
@@ -71,8 +71,8 @@ void validateKnots(const std::vector<double>& knots, std::size_t pointCount, int
   const std::size_t n = pointCount - 1;
   if (!(knots[p] < knots[n + 1])) {
     throw CurveError("knots", "the valid domain [" + knotName(p) + ", " + knotName(n + 1) +
-                                  "] = [" + numberText(knots[p]) + ", " +
-                                  numberText(knots[n + 1]) + "] is empty");
+                                  "] = [" + numberText(knots[p]) + ", " + numberText(knots[n + 1]) +
+                                  "] is empty");
   }
 }
 
@@ -185,8 +185,9 @@ BSplineCurve::BSplineCurve(std::vector<Vec3> points, int degree, std::vector<dou
                                      std::to_string(m_points.size()));
     }
     if (!m_knots.empty()) {
-      throw CurveError("knots", "a closed (periodic) B-spline generates its own uniform knots; "
-                                "give no knot vector");
+      throw CurveError("knots",
+                       "a closed (periodic) B-spline generates its own uniform knots; "
+                       "give no knot vector");
     }
     // Wrap the first `degree` points around (modulo, so that fewer points than the
     // degree still close): N user points give N uniform segments.
@@ -202,7 +203,8 @@ BSplineCurve::BSplineCurve(std::vector<Vec3> points, int degree, std::vector<dou
   const std::size_t n = m_deBoorPoints.size() - 1;
   for (std::size_t s = p; s <= n; ++s) {
     if (!(m_knots[s] < m_knots[s + 1])) continue;  // empty span
-    m_pieces.push_back(BezierPiece{m_knots[s], m_knots[s + 1], spanToBezier(m_deBoorPoints, m_knots, s, p)});
+    m_pieces.push_back(
+        BezierPiece{m_knots[s], m_knots[s + 1], spanToBezier(m_deBoorPoints, m_knots, s, p)});
   }
   CT_CHECK(!m_pieces.empty());
 }
@@ -218,8 +220,8 @@ Vec3 BSplineCurve::deBoor(double t) const {
   const Interval dom = domain();
   t = std::clamp(t, dom.lo, dom.hi);
   // Span s with k_s <= t < k_{s+1}, p <= s <= n; at the right end the last non-empty span.
-  std::size_t s = static_cast<std::size_t>(
-      std::upper_bound(m_knots.begin(), m_knots.end(), t) - m_knots.begin());
+  std::size_t s = static_cast<std::size_t>(std::upper_bound(m_knots.begin(), m_knots.end(), t) -
+                                           m_knots.begin());
   s = std::clamp<std::size_t>(s == 0 ? 0 : s - 1, p, n);
   while (s > p && !(m_knots[s] < m_knots[s + 1])) --s;
 
@@ -273,7 +275,8 @@ std::optional<NativeForm> BSplineCurve::nativeForm() const {
   native.basis = NativeForm::Basis::BSpline;
   native.points = m_deBoorPoints;
   const std::size_t n = m_deBoorPoints.size() - 1;
-  native.segmentParams.assign(m_knots.begin() + 3, m_knots.begin() + static_cast<std::ptrdiff_t>(n) + 2);
+  native.segmentParams.assign(m_knots.begin() + 3,
+                              m_knots.begin() + static_cast<std::ptrdiff_t>(n) + 2);
   return native;
 }
 

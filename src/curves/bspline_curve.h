@@ -22,7 +22,8 @@ class BSplineCurve final : public Curve {
   /// closed: a periodic uniform B-spline of N >= 3 points and N segments over [0, 1];
   /// the first `degree` points are wrapped around (modulo N); `knots` must be empty,
   /// the uniform knots are generated here.
-  BSplineCurve(std::vector<Vec3> points, int degree, std::vector<double> knots, bool closed = false);
+  BSplineCurve(std::vector<Vec3> points, int degree, std::vector<double> knots,
+               bool closed = false);
 
   int degree() const { return m_degree; }
   const std::vector<double>& knots() const { return m_knots; }

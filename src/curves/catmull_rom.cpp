@@ -13,8 +13,10 @@ namespace ct {
 
 std::unique_ptr<Curve> makeCatmullRom(std::vector<Vec3> points, double alpha, bool closed) {
   if (!std::isfinite(alpha) || alpha < 0.0 || alpha > 1.0) {
-    throw CurveError("alpha", "Catmull-Rom alpha must be between 0 and 1 (0 uniform, 0.5 "
-                              "centripetal, 1 chordal), got " + numberText(alpha));
+    throw CurveError("alpha",
+                     "Catmull-Rom alpha must be between 0 and 1 (0 uniform, 0.5 "
+                     "centripetal, 1 chordal), got " +
+                         numberText(alpha));
   }
   requireFinitePoints(points);
   // A closed curve whose last point repeats the first exactly is already closed:
@@ -22,8 +24,9 @@ std::unique_ptr<Curve> makeCatmullRom(std::vector<Vec3> points, double alpha, bo
   const bool repeatsFirst = closed && points.size() >= 2 && points.back() == points.front();
   const std::size_t distinct = points.size() - (repeatsFirst ? 1 : 0);
   if (closed && distinct < 3) {
-    throw CurveError("points", "a closed Catmull-Rom spline needs at least 3 distinct points, got " +
-                                   std::to_string(distinct));
+    throw CurveError("points",
+                     "a closed Catmull-Rom spline needs at least 3 distinct points, got " +
+                         std::to_string(distinct));
   }
   if (!closed && points.size() < 2) {
     throw CurveError("points", "a Catmull-Rom spline needs at least 2 points, got " +
@@ -48,9 +51,8 @@ std::unique_ptr<Curve> makeCatmullRom(std::vector<Vec3> points, double alpha, bo
       if (!(glm::length(q[i + 1] - q[i]) > 0.0)) {
         throw CurveError("points/" + std::to_string((i + 1) % distinct),
                          "a Catmull-Rom spline with alpha = " + numberText(alpha) +
-                                       " needs distinct consecutive points: points " +
-                                       std::to_string(i) + " and " +
-                                       std::to_string((i + 1) % distinct) + " coincide");
+                             " needs distinct consecutive points: points " + std::to_string(i) +
+                             " and " + std::to_string((i + 1) % distinct) + " coincide");
       }
     }
   }
@@ -88,7 +90,8 @@ std::unique_ptr<Curve> makeCatmullRom(std::vector<Vec3> points, double alpha, bo
         t0, t1, {q[i], q[i] + h / 3.0 * tangent[i], q[i + 1] - h / 3.0 * tangent[i + 1], q[i + 1]}};
   }
 
-  std::vector<double> params(tau.begin() + 1, tau.begin() + 1 + static_cast<std::ptrdiff_t>(points.size()));
+  std::vector<double> params(tau.begin() + 1,
+                             tau.begin() + 1 + static_cast<std::ptrdiff_t>(points.size()));
   std::optional<NativeForm> native;
   if (alpha == 0.0) {
     // Embree-style: segment i uses e_i..e_{i+3}, phantoms included.

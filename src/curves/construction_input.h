@@ -21,7 +21,15 @@ inline std::string numberText(double x) {
 
 /// "(x, y, z)" with numberText coordinates.
 inline std::string pointText(const Vec3& p) {
-  return "(" + numberText(p.x) + ", " + numberText(p.y) + ", " + numberText(p.z) + ")";
+  // Appended piecewise: `"(" + std::string` trips GCC 12's false -Wrestrict (PR 105329).
+  std::string s(1, '(');
+  s += numberText(p.x);
+  s += ", ";
+  s += numberText(p.y);
+  s += ", ";
+  s += numberText(p.z);
+  s += ')';
+  return s;
 }
 
 /// True when all three coordinates are finite.

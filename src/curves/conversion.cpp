@@ -5,10 +5,12 @@
 #include "curves/bezier.h"
 #include "curves/check.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace ct {
@@ -35,16 +37,30 @@ Vec3 cubicPoint(const std::array<Vec3, 4>& p, double u) {
   return v * v * v * p[0] + 3.0 * v * v * u * p[1] + 3.0 * v * u * u * p[2] + u * u * u * p[3];
 }
 
-double resolveTolerance(const Curve& c, double tolerance) {
+void requireFiniteTolerance(double tolerance) {
   if (std::isnan(tolerance) || std::isinf(tolerance)) {
     std::ostringstream msg;
     msg << "conversion tolerance must be a finite number, got " << tolerance;
     throw CurveError("tolerance", msg.str());
   }
+}
+
+double resolveTolerance(const Curve& c, double tolerance) {
+  requireFiniteTolerance(tolerance);
   if (tolerance > 0.0) return tolerance;
   const double diag = glm::length(curveBounds(c).diagonal());
   // A curve of zero extent (all control points equal) is converted exactly anyway.
   return diag > 0.0 ? 1e-4 * diag : 1e-12;
+}
+
+/// Below this deviation double-precision rounding of the positions themselves dominates
+/// (a few ulps of the largest coordinate), so refining further cannot help: asking for
+/// less refines down to here and reports what was reached.
+double roundingFloor(const Curve& c) {
+  const Aabb box = curveBounds(c);
+  const Vec3 m = glm::max(glm::abs(box.lo), glm::abs(box.hi));
+  const double scale = std::max({m.x, m.y, m.z, glm::length(box.diagonal())});
+  return 64.0 * std::numeric_limits<double>::epsilon() * scale;
 }
 
 /// Maximum distance between the curve and the segment at matched parameters,
@@ -86,24 +102,35 @@ void approximatePiece(const Curve& c, double t0, double t1, const CurveDerivs& a
   approximatePiece(c, tm, t1, m, b, target, depth + 1, out);
 }
 
+/// tolerance as given by the caller; it is resolved (default, rounding floor) only
+/// when a piece needs approximating, so exact conversions never pay for the bounds.
 void convertPieces(const Curve& c, const std::vector<BezierPiece>& pieces, double tolerance,
                    CubicConversion& out) {
   out.exact = true;
+  double target = -1.0;
   for (const BezierPiece& piece : pieces) {
     CT_CHECK(!piece.points.empty() && piece.t1 > piece.t0);
     if (piece.degree() <= 3) {
       // Exact: degree elevation to 3 (a point is a degenerate cubic).
-      std::vector<Vec3> pts = piece.points;
-      if (pts.size() == 1) pts.assign(4, pts[0]);
-      while (pts.size() < 4) pts = elevateBezier(pts);
-      CubicSegment seg{piece.t0, piece.t1, {pts[0], pts[1], pts[2], pts[3]}};
+      CubicSegment seg{piece.t0, piece.t1, {}};
+      if (piece.degree() == 3) {
+        std::copy(piece.points.begin(), piece.points.end(), seg.p.begin());
+      } else {
+        std::vector<Vec3> pts = piece.points;
+        if (pts.size() == 1) pts.assign(4, pts[0]);
+        while (pts.size() < 4) pts = elevateBezier(pts);
+        std::copy(pts.begin(), pts.end(), seg.p.begin());
+      }
       // The rounding of the elevation, measured against the curve's own evaluation.
       out.maxError = std::max(out.maxError, segmentError(c, seg, 3));
       out.segments.push_back(seg);
     } else {
       out.exact = false;
+      if (target < 0.0) {
+        target = std::max(kSafety * resolveTolerance(c, tolerance), roundingFloor(c));
+      }
       approximatePiece(c, piece.t0, piece.t1, c.evaluate(piece.t0, Side::Right),
-                       c.evaluate(piece.t1, Side::Left), kSafety * tolerance, 0, out);
+                       c.evaluate(piece.t1, Side::Left), target, 0, out);
     }
   }
 }
@@ -151,7 +178,7 @@ void fitSpline(const Curve& c, double tolerance, CubicConversion& out) {
     if (j > dom.lo && j < dom.hi) cuts.push_back(j);
   }
   cuts.push_back(dom.hi);
-  const double target = kSafety * tolerance;
+  const double target = std::max(kSafety * tolerance, roundingFloor(c));
 
   for (std::size_t s = 0; s + 1 < cuts.size(); ++s) {
     constexpr int kInitial = 8;
@@ -218,14 +245,14 @@ void subdividePolyline(const Curve& c, double ta, const Vec3& pa, double tb, con
 }  // namespace
 
 CubicConversion toCubicBeziers(const Curve& c, double tolerance) {
-  const double tol = resolveTolerance(c, tolerance);
+  requireFiniteTolerance(tolerance);
   CubicConversion out;
   const std::vector<BezierPiece> pieces = c.bezierPieces();
   if (!pieces.empty()) {
     out.segments.reserve(pieces.size());
-    convertPieces(c, pieces, tol, out);
+    convertPieces(c, pieces, tolerance, out);
   } else {
-    fitSpline(c, tol, out);
+    fitSpline(c, resolveTolerance(c, tolerance), out);
   }
   return out;
 }

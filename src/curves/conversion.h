@@ -25,8 +25,9 @@ struct CubicConversion {
 /// until the measured deviation is <= tolerance. The deviation is the maximum distance
 /// at matched parameters over 33 samples per segment (an upper bound of the distance
 /// to the nearest curve point). tolerance <= 0 means 1e-4 of the bounding-box diagonal;
-/// CurveError("tolerance") if it is NaN or infinite. Refinement is capped (depth 30,
-/// 2^20 segments); maxError is what was achieved, even if above tolerance.
+/// CurveError("tolerance") if it is NaN or infinite. Refinement stops at the rounding
+/// floor (64 ulps of the largest coordinate) and is capped (depth 30, 2^20 segments);
+/// maxError is what was achieved, even if above tolerance.
 CubicConversion toCubicBeziers(const Curve& c, double tolerance = 0.0);
 
 struct Polyline {

@@ -12,9 +12,12 @@ namespace ct {
 
 std::vector<double> parameterize(const std::vector<Vec3>& points, Parameterization kind) {
   switch (kind) {
-    case Parameterization::Uniform: return parameterizeAlpha(points, 0.0);
-    case Parameterization::Chordal: return parameterizeAlpha(points, 1.0);
-    case Parameterization::Centripetal: return parameterizeAlpha(points, 0.5);
+    case Parameterization::Uniform:
+      return parameterizeAlpha(points, 0.0);
+    case Parameterization::Chordal:
+      return parameterizeAlpha(points, 1.0);
+    case Parameterization::Centripetal:
+      return parameterizeAlpha(points, 0.5);
   }
   CT_CHECK(false);
   return {};
@@ -58,13 +61,13 @@ void requireIncreasing(const std::vector<double>& params) {
   for (std::size_t j = 0; j < params.size(); ++j) {
     const std::string input = "params/" + std::to_string(j);
     if (!std::isfinite(params[j])) {
-      throw CurveError(input, "parameter t_" + std::to_string(j) + " is not finite: " +
-                                  numberText(params[j]));
+      throw CurveError(
+          input, "parameter t_" + std::to_string(j) + " is not finite: " + numberText(params[j]));
     }
     if (j > 0 && !(params[j] > params[j - 1])) {
       throw CurveError(input, "params must be strictly increasing: t_" + std::to_string(j) + " = " +
-                                  numberText(params[j]) + " <= t_" + std::to_string(j - 1) +
-                                  " = " + numberText(params[j - 1]));
+                                  numberText(params[j]) + " <= t_" + std::to_string(j - 1) + " = " +
+                                  numberText(params[j - 1]));
     }
   }
 }

@@ -21,9 +21,9 @@ void requireAtLeast(const std::vector<Vec3>& points, std::size_t minimum, const 
 void requireOneParamPerPoint(const std::vector<Vec3>& points, const std::vector<double>& params,
                              const std::string& what) {
   if (params.size() != points.size()) {
-    throw CurveError("params", "a " + what + " needs one parameter per point: " +
-                                   std::to_string(points.size()) + " points, " +
-                                   std::to_string(params.size()) + " params");
+    throw CurveError(
+        "params", "a " + what + " needs one parameter per point: " + std::to_string(points.size()) +
+                      " points, " + std::to_string(params.size()) + " params");
   }
 }
 
@@ -119,10 +119,11 @@ std::vector<Vec3> openSplineDerivatives(const std::vector<Vec3>& p, const std::v
       s.rhs[n] = aa * aa * d[n - 2] + (3.0 * aa * bb + 2.0 * bb * bb) * d[n - 1];
       break;
     }
-    case SplineBoundary::Periodic: CT_CHECK(false); break;
+    case SplineBoundary::Periodic:
+      CT_CHECK(false);
+      break;
   }
-  return solveTridiagonal(std::move(s.sub), std::move(s.diag), std::move(s.sup),
-                          std::move(s.rhs));
+  return solveTridiagonal(std::move(s.sub), std::move(s.diag), std::move(s.sup), std::move(s.rhs));
 }
 
 // Closed list p_0..p_N with p_N == p_0: unknowns m_0..m_{N-1}, m_N = m_0, and the
@@ -167,9 +168,8 @@ std::unique_ptr<Curve> makeLinearSpline(std::vector<Vec3> points, std::vector<do
   native.basis = NativeForm::Basis::Linear;
   native.points = points;
   native.segmentParams = params;
-  return std::make_unique<PiecewiseBezierCurve>("linear_spline", std::move(pieces),
-                                                std::move(points), std::move(params),
-                                                std::move(native));
+  return std::make_unique<PiecewiseBezierCurve>(
+      "linear_spline", std::move(pieces), std::move(points), std::move(params), std::move(native));
 }
 
 std::unique_ptr<Curve> makeQuadraticSpline(std::vector<Vec3> points, std::vector<double> params,
@@ -179,7 +179,8 @@ std::unique_ptr<Curve> makeQuadraticSpline(std::vector<Vec3> points, std::vector
   requireFinitePoints(points);
   requireOneParamPerPoint(points, params, what);
   requireIncreasing(params);
-  requireFiniteVector(startDerivative, "start_derivative", "the quadratic spline's start derivative");
+  requireFiniteVector(startDerivative, "start_derivative",
+                      "the quadratic spline's start derivative");
 
   // A quadratic's mean slope over a piece is its chord slope, (m_i + m_{i+1}) / 2
   // = (p_{i+1} - p_i) / h_i, so the derivatives at the points follow from m_0 by a
@@ -188,7 +189,8 @@ std::unique_ptr<Curve> makeQuadraticSpline(std::vector<Vec3> points, std::vector
   Vec3 m = startDerivative;
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     const double h = params[i + 1] - params[i];
-    pieces[i] = BezierPiece{params[i], params[i + 1], {points[i], points[i] + 0.5 * h * m, points[i + 1]}};
+    pieces[i] =
+        BezierPiece{params[i], params[i + 1], {points[i], points[i] + 0.5 * h * m, points[i + 1]}};
     m = 2.0 * (points[i + 1] - points[i]) / h - m;
   }
   return std::make_unique<PiecewiseBezierCurve>("quadratic_spline", std::move(pieces),
@@ -224,16 +226,18 @@ std::unique_ptr<Curve> makeCubicSpline(std::vector<Vec3> points, std::vector<dou
   if (!closedByUser) loop.push_back(points.front());
   if (params.size() != loop.size()) {
     if (closedByUser) {
-      throw CurveError("params", "a periodic cubic spline whose last point equals its first needs "
-                                 "one parameter per point: " +
-                                     std::to_string(points.size()) + " points, " +
-                                     std::to_string(params.size()) + " params");
+      throw CurveError("params",
+                       "a periodic cubic spline whose last point equals its first needs "
+                       "one parameter per point: " +
+                           std::to_string(points.size()) + " points, " +
+                           std::to_string(params.size()) + " params");
     }
-    throw CurveError("params",
-                     "a periodic cubic spline whose last point differs from its first needs one "
-                     "parameter more than points (the last is where the curve returns to point 0): " +
-                         std::to_string(points.size()) + " points, " +
-                         std::to_string(params.size()) + " params");
+    throw CurveError(
+        "params",
+        "a periodic cubic spline whose last point differs from its first needs one "
+        "parameter more than points (the last is where the curve returns to point 0): " +
+            std::to_string(points.size()) + " points, " + std::to_string(params.size()) +
+            " params");
   }
   if (loop.size() < 3) {
     throw CurveError("boundary",

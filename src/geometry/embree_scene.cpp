@@ -10,10 +10,12 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace ct {
 
@@ -76,23 +78,20 @@ std::string objectLabel(const ObjectDesc& o, std::size_t index) {
   return out.str();
 }
 
-bool cpuHas(const char* feature) {
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-  return __builtin_cpu_supports(feature) != 0;
+#define CT_CPU_HAS(feature) (__builtin_cpu_supports(feature) != 0)
 #else
-  (void)feature;
-  return false;
+#define CT_CPU_HAS(feature) false
 #endif
-}
 
 /// Embree 3 reports no ISA name; derive it from the native packet widths it
 /// supports on this CPU (16: AVX-512, 8: AVX/AVX2, 4: SSE).
 std::string detectIsa(RTCDevice device) {
-  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) && cpuHas("avx512f")) return "AVX512";
-  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) && cpuHas("avx")) {
-    return cpuHas("avx2") ? "AVX2" : "AVX";
+  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) && CT_CPU_HAS("avx512f")) return "AVX512";
+  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) && CT_CPU_HAS("avx")) {
+    return CT_CPU_HAS("avx2") ? "AVX2" : "AVX";
   }
-  return cpuHas("sse4.2") ? "SSE4.2" : "SSE2";
+  return CT_CPU_HAS("sse4.2") ? "SSE4.2" : "SSE2";
 }
 
 }  // namespace

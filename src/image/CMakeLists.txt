@@ -4,11 +4,14 @@ add_library(ct_image STATIC
   diff.cpp
   diff_report.cpp
   flip.cpp
+  image_hash.cpp
   image_io.cpp
   image_ops.cpp
   noise_aware.cpp
   pixel_classes.cpp
+  sheet_layout.cpp
   stat_math.cpp
+  text.cpp
 )
 target_include_directories(ct_image PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ct_image PUBLIC ct_curves PRIVATE OpenImageIO::OpenImageIO TBB::tbb ct_warnings)

@@ -236,7 +236,7 @@ bool isIdLikeChannel(const std::string& name) {
       cur.clear();
       continue;
     }
-    if (std::isupper(ch) && !cur.empty() && std::islower(static_cast<unsigned char>(cur.back()))) {
+    if (std::isupper(ch) && i > 0 && std::islower(static_cast<unsigned char>(name[i - 1]))) {
       tokens.push_back(cur);
       cur.clear();
     }

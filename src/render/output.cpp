@@ -80,7 +80,7 @@ Image filmToImage(const Film& film, const FilmDesc& desc) {
       out[c++] = p.color.x;
       out[c++] = p.color.y;
       out[c++] = p.color.z;
-      out[c++] = p.alpha;
+      out[c++] = desc.transparent ? p.alpha : 1.0f;  // an opaque film is opaque everywhere
       for (Aov a : desc.aovs) {
         switch (a) {
           case Aov::Depth: out[c++] = p.depth; break;
@@ -134,6 +134,14 @@ std::vector<std::pair<std::string, std::string>> outputMetadata(const SceneDesc&
   return m;
 }
 
+void validateOutputPath(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  for (const char* ok : {".exr", ".png", ".tif", ".tiff", ".jpg", ".jpeg"}) {
+    if (ext == ok) return;
+  }
+  throw std::invalid_argument(path + ": unsupported output format '" + ext + "' (use .exr, .png, .jpg or .tif)");
+}
+
 void writeFilm(const std::string& path, const Film& film, const SceneDesc& desc, const OutputInfo& info) {
   const std::string ext = lowerExtension(path);
   WriteOptions options;
@@ -152,8 +160,7 @@ void writeFilm(const std::string& path, const Film& film, const SceneDesc& desc,
   } else if (ext == ".jpg" || ext == ".jpeg") {
     writeImage(path, filmToDisplayImage(film, desc.film, false), options);
   } else {
-    throw std::invalid_argument(path + ": unsupported output format '" + ext +
-                                "' (use .exr, .png, .jpg or .tif)");
+    validateOutputPath(path);  // throws
   }
 }
 

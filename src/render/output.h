@@ -1,7 +1,8 @@
 #pragma once
 // Film -> image files, by extension:
 // - .exr: linear, scene-referred values (no exposure, no tone mapping), half or
-//   float (FilmDesc::halfFloat), channels R, G, B, A followed by the AOV layers
+//   float (FilmDesc::halfFloat), channels R, G, B, A (A = coverage for a transparent
+//   film, 1 otherwise; colour is premultiplied by A) followed by the AOV layers
 //   the film asks for: "Z" (camera-space depth, inf on a miss), "N.X" "N.Y" "N.Z"
 //   (world shading normal), "albedo.R" "albedo.G" "albedo.B", "curve_id" (index
 //   into the scene's curves, -1 where no curve), "t" (curve parameter),
@@ -47,6 +48,10 @@ std::vector<std::pair<std::string, std::string>> outputMetadata(const SceneDesc&
 /// Writes the film to path in the format its extension names. Throws ImageError for
 /// write failures and std::invalid_argument for an unsupported extension.
 void writeFilm(const std::string& path, const Film& film, const SceneDesc& desc, const OutputInfo& info);
+
+/// Throws std::invalid_argument when path's extension is not an output format (checked
+/// before rendering so a typo does not cost a render).
+void validateOutputPath(const std::string& path);
 
 /// The version string recorded in metadata.
 std::string curvetraceVersion();

@@ -2,12 +2,16 @@
 # the .cpp files and the internal headers json_document.h, json_reader.h and
 # curve_parser.h, which no other layer includes.
 add_library(ct_scene STATIC
+  basis_plot.cpp
+  batch_manifest.cpp
+  batch_shard.cpp
   curve_parser.cpp
   json_document.cpp
   json_reader.cpp
   obj_reader.cpp
   scene_desc.cpp
   scene_parser.cpp
+  sheet_parser.cpp
   suggest.cpp
 )
 target_include_directories(ct_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)

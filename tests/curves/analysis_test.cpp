@@ -235,5 +235,22 @@ TEST(Analysis, BoundsContainDenseSamples) {
   }
 }
 
+TEST(Analysis, BoundsOfLowDegreePiecesAreTight) {
+  std::mt19937 rng(8);
+  std::vector<std::unique_ptr<Curve>> curves;
+  curves.push_back(makeBezier(randomPoints(rng, 13), 3));
+  curves.push_back(makeBezier(randomPoints(rng, 9), 2));
+  curves.push_back(makeCubicSpline(randomPoints(rng, 6), {0.0, 0.1, 0.3, 0.6, 0.8, 1.0}));
+  for (const auto& c : curves) {
+    const Aabb box = curveBounds(*c);
+    Aabb sampled;
+    for (int i = 0; i <= 200000; ++i) sampled.extend(c->position(i / 200000.0));
+    // The sampled extent misses an extremum by at most |p''| dt^2 / 8 ~ 1e-10 here.
+    EXPECT_LE(glm::length(box.lo - sampled.lo), 1e-8) << c->kind();
+    EXPECT_LE(glm::length(box.hi - sampled.hi), 1e-8) << c->kind();
+    EXPECT_TRUE(box.contains(sampled.lo) && box.contains(sampled.hi)) << c->kind();
+  }
+}
+
 }  // namespace
 }  // namespace ct

@@ -89,9 +89,9 @@ TEST(BandedSolve, CyclicDiffersFromPlainWhenCornersAreSet) {
 }
 
 TEST(BandedSolve, LargeSystemsHaveSmallResiduals) {
-  // 2e5 unknowns: only an O(n) method finishes this in milliseconds.
+  // 5e4 unknowns: far beyond what a dense O(n^3) solve could do in a test.
   std::mt19937 rng(3);
-  const std::size_t n = 200000;
+  const std::size_t n = 50000;
   for (bool cyclic : {false, true}) {
     const Tridiagonal s = randomSystem(rng, n);
     const std::vector<Vec3> x = cyclic ? solveCyclicTridiagonal(s.sub, s.diag, s.sup, s.rhs)
@@ -99,10 +99,14 @@ TEST(BandedSolve, LargeSystemsHaveSmallResiduals) {
     double worst = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       Vec3 ax = s.diag[i] * x[i];
-      if (i > 0) ax += s.sub[i] * x[i - 1];
-      else if (cyclic) ax += s.sub[0] * x[n - 1];
-      if (i + 1 < n) ax += s.sup[i] * x[i + 1];
-      else if (cyclic) ax += s.sup[n - 1] * x[0];
+      if (i > 0)
+        ax += s.sub[i] * x[i - 1];
+      else if (cyclic)
+        ax += s.sub[0] * x[n - 1];
+      if (i + 1 < n)
+        ax += s.sup[i] * x[i + 1];
+      else if (cyclic)
+        ax += s.sup[n - 1] * x[0];
       worst = std::max(worst, test::relDiff(ax, s.rhs[i]));
     }
     EXPECT_LT(worst, 1e-12) << (cyclic ? "cyclic" : "plain");

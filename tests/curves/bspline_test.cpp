@@ -75,8 +75,8 @@ TEST(BSpline, BezierPiecesAgreeWithDeBoorAndCoxDeBoor) {
   std::mt19937 rng(2718);
   for (int degree = 1; degree <= 5; ++degree) {
     for (KnotCase kc : {KnotCase::Uniform, KnotCase::Clamped, KnotCase::Explicit}) {
-      for (std::size_t count : {static_cast<std::size_t>(degree) + 1, std::size_t(degree) + 4,
-                                std::size_t(13)}) {
+      for (std::size_t count :
+           {static_cast<std::size_t>(degree) + 1, std::size_t(degree) + 4, std::size_t(13)}) {
         const std::vector<Vec3> cps = test::randomPoints(rng, count);
         const std::vector<double> knots =
             kc == KnotCase::Uniform   ? makeKnots(KnotKind::Uniform, count, degree)
@@ -128,7 +128,8 @@ TEST(BSpline, BezierPiecesAgreeWithDeBoorAndCoxDeBoor) {
 
 TEST(BSpline, MakeKnotsUniformAndClamped) {
   const std::vector<double> u = makeKnots(KnotKind::Uniform, 5, 2);
-  const std::vector<double> uWant = {-2.0 / 3, -1.0 / 3, 0.0, 1.0 / 3, 2.0 / 3, 1.0, 4.0 / 3, 5.0 / 3};
+  const std::vector<double> uWant = {-2.0 / 3, -1.0 / 3, 0.0,     1.0 / 3,
+                                     2.0 / 3,  1.0,      4.0 / 3, 5.0 / 3};
   ASSERT_EQ(u.size(), uWant.size());
   for (std::size_t j = 0; j < u.size(); ++j) EXPECT_NEAR(u[j], uWant[j], 1e-15);
   EXPECT_EQ(u[2], 0.0);
@@ -147,7 +148,8 @@ TEST(BSpline, ClampedInterpolatesEndsWithBezierEndTangents) {
     EXPECT_LT(relDiff(curve.position(0.0), cps.front()), 1e-14);
     EXPECT_LT(relDiff(curve.position(1.0), cps.back()), 1e-14);
     // End tangent p (P_1 - P_0) / (k_{p+1} - k_1).
-    EXPECT_LT(relDiff(curve.evaluate(0.0).d1, static_cast<double>(degree) * (cps[1] - cps[0]) / (k[degree + 1] - k[1])),
+    EXPECT_LT(relDiff(curve.evaluate(0.0).d1,
+                      static_cast<double>(degree) * (cps[1] - cps[0]) / (k[degree + 1] - k[1])),
               1e-12);
   }
 }
@@ -198,8 +200,8 @@ TEST(BSpline, UniformCubicNativeFormIsTheBasisMatrixForm) {
   std::mt19937 rng(12);
   for (bool closed : {false, true}) {
     const std::vector<Vec3> cps = test::randomPoints(rng, 7);
-    const BSplineCurve curve(cps, 3, closed ? std::vector<double>{} : makeKnots(KnotKind::Uniform, 7, 3),
-                             closed);
+    const BSplineCurve curve(
+        cps, 3, closed ? std::vector<double>{} : makeKnots(KnotKind::Uniform, 7, 3), closed);
     const std::optional<NativeForm> native = curve.nativeForm();
     ASSERT_TRUE(native.has_value());
     EXPECT_EQ(native->basis, NativeForm::Basis::BSpline);
@@ -257,9 +259,9 @@ TEST(BSpline, ClosedIsPeriodicAtTheSeam) {
       // The wrapped curve agrees with the reference recursion on the wrapped points.
       for (int s = 0; s <= 100; ++s) {
         const double t = s / 100.0;
-        EXPECT_LT(relDiff(curve.position(t),
-                          coxDeBoor(curve.deBoorPoints(), curve.knots(), degree, t)),
-                  1e-12);
+        EXPECT_LT(
+            relDiff(curve.position(t), coxDeBoor(curve.deBoorPoints(), curve.knots(), degree, t)),
+            1e-12);
       }
     }
   }
@@ -293,24 +295,38 @@ TEST(BSpline, RejectsBadInputWithPreciseMessages) {
                    "B-spline degree must be between 1 and 5, got 0");
   expectCurveError([] { makeKnots(KnotKind::Clamped, 2, 3); }, "points",
                    "a degree-3 B-spline needs at least 4 control points, got 2");
-  expectCurveError([] { BSplineCurve(std::vector<Vec3>(2, Vec3(0.0)), 3, {0, 1, 2, 3, 4, 5}); },
-                   "points", "a degree-3 B-spline needs at least 4 control points, got 2");
-  expectCurveError([&] { BSplineCurve(six, 3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}); }, "knots",
-                   "a degree-3 B-spline with 6 control points needs 10 knots, got 9");
-  expectCurveError([&] { BSplineCurve(six, 3, {0, 0.1, 0.2, 0.3, 0.3, 0.2, 0.6, 0.7, 0.8, 0.9}); },
-                   "knots/5", "knot vector must be non-decreasing: k_5 = 0.2 < k_4 = 0.3");
+  expectCurveError(
+      [] {
+        BSplineCurve(std::vector<Vec3>(2, Vec3(0.0)), 3, {0, 1, 2, 3, 4, 5});
+      },
+      "points", "a degree-3 B-spline needs at least 4 control points, got 2");
   expectCurveError(
       [&] {
-        BSplineCurve(six, 3,
-                     {0, 0.1, 0.2, 0.3, std::numeric_limits<double>::quiet_NaN(), 0.5, 0.6, 0.7,
-                      0.8, 0.9});
+        BSplineCurve(six, 3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1});
+      },
+      "knots", "a degree-3 B-spline with 6 control points needs 10 knots, got 9");
+  expectCurveError(
+      [&] {
+        BSplineCurve(six, 3, {0, 0.1, 0.2, 0.3, 0.3, 0.2, 0.6, 0.7, 0.8, 0.9});
+      },
+      "knots/5", "knot vector must be non-decreasing: k_5 = 0.2 < k_4 = 0.3");
+  expectCurveError(
+      [&] {
+        BSplineCurve(
+            six, 3,
+            {0, 0.1, 0.2, 0.3, std::numeric_limits<double>::quiet_NaN(), 0.5, 0.6, 0.7, 0.8, 0.9});
       },
       "knots/4", "knot k_4 is not finite: nan");
-  expectCurveError([&] { BSplineCurve(six, 2, {0, 0.5, 0.5, 0.5, 0.5, 0.6, 0.7, 0.8, 1.0}); },
-                   "knots/4",
-                   "knot 0.5 has multiplicity 4 (k_1..k_4); a degree-2 B-spline allows at most 3");
-  expectCurveError([&] { BSplineCurve(std::vector<Vec3>(3, Vec3(0.0)), 2, {0, 0, 1, 1, 1, 2}); },
-                   "knots", "the valid domain [k_2, k_3] = [1, 1] is empty");
+  expectCurveError(
+      [&] {
+        BSplineCurve(six, 2, {0, 0.5, 0.5, 0.5, 0.5, 0.6, 0.7, 0.8, 1.0});
+      },
+      "knots/4", "knot 0.5 has multiplicity 4 (k_1..k_4); a degree-2 B-spline allows at most 3");
+  expectCurveError(
+      [&] {
+        BSplineCurve(std::vector<Vec3>(3, Vec3(0.0)), 2, {0, 0, 1, 1, 1, 2});
+      },
+      "knots", "the valid domain [k_2, k_3] = [1, 1] is empty");
   expectCurveError([&] { BSplineCurve(six, 3, makeKnots(KnotKind::Uniform, 6, 3), true); }, "knots",
                    "a closed (periodic) B-spline generates its own uniform knots; give no knot "
                    "vector");

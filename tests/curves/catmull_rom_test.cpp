@@ -3,8 +3,8 @@
 #include "curves/parameterization.h"
 #include "spline_test_support.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include <limits>
 #include <random>
@@ -112,10 +112,8 @@ TEST(CatmullRom, InterpolatesAndIsC1WithAlphaParameterisation) {
 
 TEST(CatmullRom, UniformPiecesAreTheBasisMatrixForm) {
   // Catmull-Rom basis, p(u) = G M T(u) with G = (e_i, e_{i+1}, e_{i+2}, e_{i+3}).
-  const double m[4][4] = {{0.0, -0.5, 1.0, -0.5},
-                          {1.0, 0.0, -2.5, 1.5},
-                          {0.0, 0.5, 2.0, -1.5},
-                          {0.0, 0.0, -0.5, 0.5}};
+  const double m[4][4] = {
+      {0.0, -0.5, 1.0, -0.5}, {1.0, 0.0, -2.5, 1.5}, {0.0, 0.5, 2.0, -1.5}, {0.0, 0.0, -0.5, 0.5}};
   std::mt19937 rng(17);
   for (bool closed : {false, true}) {
     const std::vector<Vec3> p = test::randomPoints(rng, 5);
@@ -128,7 +126,8 @@ TEST(CatmullRom, UniformPiecesAreTheBasisMatrixForm) {
     const std::size_t segments = e.size() - 3;
     ASSERT_EQ(native->segmentCount(), segments);
     for (std::size_t i = 0; i < segments; ++i) {
-      const double t0 = static_cast<double>(i) / segments, t1 = static_cast<double>(i + 1) / segments;
+      const double t0 = static_cast<double>(i) / segments,
+                   t1 = static_cast<double>(i + 1) / segments;
       EXPECT_NEAR(native->segmentParams[i], t0, 1e-15);
       EXPECT_NEAR(native->segmentParams[i + 1], t1, 1e-15);
       for (int k = 0; k <= 16; ++k) {
@@ -219,22 +218,37 @@ TEST(CatmullRom, RejectsBadInputWithPreciseMessages) {
   const std::vector<Vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {2, 1, 0}};
   expectCurveError([] { makeCatmullRom({Vec3(0.0)}); }, "points",
                    "a Catmull-Rom spline needs at least 2 points, got 1");
-  expectCurveError([] { makeCatmullRom({Vec3(0.0), Vec3(1.0)}, 0.5, true); }, "points",
-                   "a closed Catmull-Rom spline needs at least 3 distinct points, got 2");
-  expectCurveError([] { makeCatmullRom({Vec3(0.0), Vec3(1.0), Vec3(0.0)}, 0.5, true); }, "points",
-                   "a closed Catmull-Rom spline needs at least 3 distinct points, got 2");
-  expectCurveError([] { makeCatmullRom({Vec3(0.0), Vec3(1.0)}, 1.5); }, "alpha",
-                   "Catmull-Rom alpha must be between 0 and 1 (0 uniform, 0.5 centripetal, 1 "
-                   "chordal), got 1.5");
+  expectCurveError(
+      [] {
+        makeCatmullRom({Vec3(0.0), Vec3(1.0)}, 0.5, true);
+      },
+      "points", "a closed Catmull-Rom spline needs at least 3 distinct points, got 2");
+  expectCurveError(
+      [] {
+        makeCatmullRom({Vec3(0.0), Vec3(1.0), Vec3(0.0)}, 0.5, true);
+      },
+      "points", "a closed Catmull-Rom spline needs at least 3 distinct points, got 2");
+  expectCurveError(
+      [] {
+        makeCatmullRom({Vec3(0.0), Vec3(1.0)}, 1.5);
+      },
+      "alpha",
+      "Catmull-Rom alpha must be between 0 and 1 (0 uniform, 0.5 centripetal, 1 "
+      "chordal), got 1.5");
   expectCurveError([&] { makeCatmullRom(p, 0.5); }, "points/2",
                    "a Catmull-Rom spline with alpha = 0.5 needs distinct consecutive points: "
                    "points 1 and 2 coincide");
-  expectCurveError([] { makeCatmullRom({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {0, 0, 0}}, 1.0, true); },
-                   "points/0",
-                   "a Catmull-Rom spline with alpha = 1 needs distinct consecutive points: "
-                   "points 3 and 0 coincide");
   expectCurveError(
-      [] { makeCatmullRom({Vec3(0.0), Vec3(std::numeric_limits<double>::quiet_NaN())}); },
+      [] {
+        makeCatmullRom({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {0, 0, 0}}, 1.0, true);
+      },
+      "points/0",
+      "a Catmull-Rom spline with alpha = 1 needs distinct consecutive points: "
+      "points 3 and 0 coincide");
+  expectCurveError(
+      [] {
+        makeCatmullRom({Vec3(0.0), Vec3(std::numeric_limits<double>::quiet_NaN())});
+      },
       "points/1", "point 1 is not finite: (nan, nan, nan)");
 }
 

@@ -218,6 +218,18 @@ TEST(Conversion, SplineFitOfAnalyticCurvesIsC2) {
   EXPECT_LE(glm::length(d0 - circle->evaluate(0.0).d1), 1e-12);
 }
 
+TEST(Conversion, UnreachableToleranceStopsAndReportsTheAchievedError) {
+  // 1e-300 is far below double rounding: the conversion must still end, with a
+  // bounded number of segments, and report an honest (non-zero, tiny) error.
+  for (const auto& [curve, name] : approximatedCurves()) {
+    const CubicConversion conv = toCubicBeziers(*curve, 1e-300);
+    EXPECT_LT(conv.segments.size(), 100000u) << name;
+    EXPECT_GT(conv.maxError, 1e-300) << name;
+    EXPECT_LT(conv.maxError, 1e-12) << name;
+    EXPECT_LE(measuredDeviation(*curve, conv, 50), 2.0 * conv.maxError + 1e-15) << name;
+  }
+}
+
 TEST(Conversion, RejectsNonFiniteTolerance) {
   const auto c = makeCircle(Vec3(0.0), 1.0);
   try {

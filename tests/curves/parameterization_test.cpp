@@ -84,22 +84,37 @@ TEST(Parameterization, AllCoincidentFallsBackToUniform) {
 TEST(Parameterization, RejectsBadInput) {
   expectCurveError([] { parameterize({Vec3(0.0)}, Parameterization::Uniform); }, "points",
                    "a parameterisation needs at least 2 points, got 1");
-  expectCurveError([] { parameterizeAlpha({Vec3(0.0), Vec3(1.0)}, -1.0); }, "alpha",
-                   "the parameterisation exponent alpha must be finite and >= 0, got -1");
+  expectCurveError(
+      [] {
+        parameterizeAlpha({Vec3(0.0), Vec3(1.0)}, -1.0);
+      },
+      "alpha", "the parameterisation exponent alpha must be finite and >= 0, got -1");
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  expectCurveError([&] { parameterize({Vec3(0.0), Vec3(1, nan, 0)}, Parameterization::Chordal); },
-                   "points/1", "point 1 is not finite: (1, nan, 0)");
+  expectCurveError(
+      [&] {
+        parameterize({Vec3(0.0), Vec3(1, nan, 0)}, Parameterization::Chordal);
+      },
+      "points/1", "point 1 is not finite: (1, nan, 0)");
 }
 
 TEST(Parameterization, RequireIncreasingNamesTheIndex) {
   EXPECT_NO_THROW(requireIncreasing({0.0, 0.1, 0.5, 2.0}));
   EXPECT_NO_THROW(requireIncreasing({}));
-  expectCurveError([] { requireIncreasing({0.0, 0.25, 0.5, 0.5}); }, "params/3",
-                   "params must be strictly increasing: t_3 = 0.5 <= t_2 = 0.5");
-  expectCurveError([] { requireIncreasing({0.0, 0.3, 0.2}); }, "params/2",
-                   "params must be strictly increasing: t_2 = 0.2 <= t_1 = 0.3");
-  expectCurveError([] { requireIncreasing({0.0, std::numeric_limits<double>::infinity()}); },
-                   "params/1", "parameter t_1 is not finite: inf");
+  expectCurveError(
+      [] {
+        requireIncreasing({0.0, 0.25, 0.5, 0.5});
+      },
+      "params/3", "params must be strictly increasing: t_3 = 0.5 <= t_2 = 0.5");
+  expectCurveError(
+      [] {
+        requireIncreasing({0.0, 0.3, 0.2});
+      },
+      "params/2", "params must be strictly increasing: t_2 = 0.2 <= t_1 = 0.3");
+  expectCurveError(
+      [] {
+        requireIncreasing({0.0, std::numeric_limits<double>::infinity()});
+      },
+      "params/1", "parameter t_1 is not finite: inf");
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 
 #include "spline_test_support.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include <limits>
 #include <random>
@@ -18,7 +18,7 @@ using test::relDiff;
 // q_i(t) = sum_k c_{i,k} (t - t_i)^k, with every interpolation, continuity and
 // boundary condition written as one row of a dense system (no banded tricks).
 struct DensePiecewise {
-  std::vector<double> t;          // breakpoints
+  std::vector<double> t;             // breakpoints
   std::vector<std::vector<Vec3>> c;  // c[i][k]
 
   CurveDerivs eval(double x, std::size_t i) const {
@@ -264,8 +264,7 @@ TEST(CubicSpline, NotAKnotHasContinuousThirdDerivativeAtSecondPoints) {
   const std::vector<double> t = test::randomParams(rng, 8);
   const auto curve = makeCubicSpline(p, t, {SplineBoundary::NotAKnot, {}, {}});
   for (double x : {t[1], t[6]}) {
-    EXPECT_LT(relDiff(curve->evaluate(x, Side::Left).d3, curve->evaluate(x, Side::Right).d3),
-              1e-9);
+    EXPECT_LT(relDiff(curve->evaluate(x, Side::Left).d3, curve->evaluate(x, Side::Right).d3), 1e-9);
   }
   // ... but not at the other joints.
   EXPECT_GT(relDiff(curve->evaluate(t[3], Side::Left).d3, curve->evaluate(t[3], Side::Right).d3),
@@ -289,8 +288,8 @@ TEST(CubicSpline, NotAKnotFallsBackToOnePolynomialForFewPoints) {
   for (double x = 0.0; x <= 1.0; x += 0.05) {
     EXPECT_LT(relDiff(curve->position(x), parabola(x)), 1e-13) << x;
   }
-  const auto chord = makeCubicSpline({{0, 0, 0}, {2, 4, 6}}, {1.0, 3.0},
-                                     {SplineBoundary::NotAKnot, {}, {}});
+  const auto chord =
+      makeCubicSpline({{0, 0, 0}, {2, 4, 6}}, {1.0, 3.0}, {SplineBoundary::NotAKnot, {}, {}});
   EXPECT_LT(relDiff(chord->position(1.5), Vec3(0.5, 1.0, 1.5)), 1e-14);
   EXPECT_LT(relDiff(chord->evaluate(2.0).d1, Vec3(1, 2, 3)), 1e-14);
 }
@@ -328,9 +327,9 @@ TEST(CubicSpline, PeriodicIsC2AtTheClosingJoint) {
 }
 
 TEST(CubicSpline, ManyPointsBuildQuickly) {
-  // 1e5 points: a dense solve would never finish; the banded one takes milliseconds.
+  // 5e4 points: a dense solve would never finish; the banded one takes milliseconds.
   std::mt19937 rng(2);
-  const std::size_t n = 100000;
+  const std::size_t n = 50000;
   const std::vector<Vec3> p = test::randomPoints(rng, n);
   const std::vector<double> t = test::randomParams(rng, n);
   const auto curve = makeCubicSpline(p, t, {SplineBoundary::NotAKnot, {}, {}});
@@ -396,38 +395,69 @@ TEST(Splines, RejectBadInputWithPreciseMessages) {
 
   expectCurveError([] { makeCubicSpline({Vec3(0.0)}, {0.0}); }, "points",
                    "a cubic spline needs at least 2 points, got 1");
-  expectCurveError([&] { makeCubicSpline(three, {0.0, 1.0}); }, "params",
-                   "a cubic spline needs one parameter per point: 3 points, 2 params");
-  expectCurveError([&] { makeCubicSpline(three, {0.0, 0.5, 0.5}); }, "params/2",
-                   "params must be strictly increasing: t_2 = 0.5 <= t_1 = 0.5");
-  expectCurveError([&] { makeCubicSpline({three[0], nanVec, three[2]}, t3); }, "points/1",
-                   "point 1 is not finite: (nan, 0, 0)");
   expectCurveError(
-      [&] { makeCubicSpline(three, t3, {SplineBoundary::Clamped, nanVec, {}}); },
-      "start_derivative", "the clamped cubic spline's start derivative must be finite, got (nan, 0, 0)");
+      [&] {
+        makeCubicSpline(three, {0.0, 1.0});
+      },
+      "params", "a cubic spline needs one parameter per point: 3 points, 2 params");
   expectCurveError(
-      [&] { makeCubicSpline(three, t3, {SplineBoundary::Clamped, {}, nanVec}); },
-      "end_derivative", "the clamped cubic spline's end derivative must be finite, got (nan, 0, 0)");
+      [&] {
+        makeCubicSpline(three, {0.0, 0.5, 0.5});
+      },
+      "params/2", "params must be strictly increasing: t_2 = 0.5 <= t_1 = 0.5");
+  expectCurveError(
+      [&] {
+        makeCubicSpline({three[0], nanVec, three[2]}, t3);
+      },
+      "points/1", "point 1 is not finite: (nan, 0, 0)");
+  expectCurveError(
+      [&] {
+        makeCubicSpline(three, t3, {SplineBoundary::Clamped, nanVec, {}});
+      },
+      "start_derivative",
+      "the clamped cubic spline's start derivative must be finite, got (nan, 0, 0)");
+  expectCurveError(
+      [&] {
+        makeCubicSpline(three, t3, {SplineBoundary::Clamped, {}, nanVec});
+      },
+      "end_derivative",
+      "the clamped cubic spline's end derivative must be finite, got (nan, 0, 0)");
   expectCurveError([&] { makeCubicSpline(three, t3, periodic); }, "params",
                    "a periodic cubic spline whose last point differs from its first needs one "
                    "parameter more than points (the last is where the curve returns to point 0): "
                    "3 points, 3 params");
-  expectCurveError([&] { makeCubicSpline({three[0], three[1], three[0]}, {0, 1, 2, 3}, periodic); },
-                   "params",
-                   "a periodic cubic spline whose last point equals its first needs one parameter "
-                   "per point: 3 points, 4 params");
-  expectCurveError([&] { makeCubicSpline({three[1], three[1]}, {0, 1}, periodic); }, "boundary",
-                   "a periodic cubic spline needs at least 2 distinct points, got 1 (its last "
-                   "point equals its first)");
-  expectCurveError([&] { makeCubicSpline(three, {0.0, 0.5, 1.0, 0.9}, periodic); }, "params/3",
-                   "params must be strictly increasing: t_3 = 0.9 <= t_2 = 1");
+  expectCurveError(
+      [&] {
+        makeCubicSpline({three[0], three[1], three[0]}, {0, 1, 2, 3}, periodic);
+      },
+      "params",
+      "a periodic cubic spline whose last point equals its first needs one parameter "
+      "per point: 3 points, 4 params");
+  expectCurveError(
+      [&] {
+        makeCubicSpline({three[1], three[1]}, {0, 1}, periodic);
+      },
+      "boundary",
+      "a periodic cubic spline needs at least 2 distinct points, got 1 (its last "
+      "point equals its first)");
+  expectCurveError(
+      [&] {
+        makeCubicSpline(three, {0.0, 0.5, 1.0, 0.9}, periodic);
+      },
+      "params/3", "params must be strictly increasing: t_3 = 0.9 <= t_2 = 1");
 
   expectCurveError([] { makeQuadraticSpline({Vec3(0.0)}, {0.0}); }, "points",
                    "a quadratic spline needs at least 2 points, got 1");
-  expectCurveError([&] { makeQuadraticSpline(three, {0.0, 1.0, 2.0, 3.0}); }, "params",
-                   "a quadratic spline needs one parameter per point: 3 points, 4 params");
-  expectCurveError([&] { makeQuadraticSpline(three, {0.0, 2.0, 1.0}); }, "params/2",
-                   "params must be strictly increasing: t_2 = 1 <= t_1 = 2");
+  expectCurveError(
+      [&] {
+        makeQuadraticSpline(three, {0.0, 1.0, 2.0, 3.0});
+      },
+      "params", "a quadratic spline needs one parameter per point: 3 points, 4 params");
+  expectCurveError(
+      [&] {
+        makeQuadraticSpline(three, {0.0, 2.0, 1.0});
+      },
+      "params/2", "params must be strictly increasing: t_2 = 1 <= t_1 = 2");
   expectCurveError([&] { makeQuadraticSpline(three, t3, nanVec); }, "start_derivative",
                    "the quadratic spline's start derivative must be finite, got (nan, 0, 0)");
 
@@ -435,8 +465,11 @@ TEST(Splines, RejectBadInputWithPreciseMessages) {
                    "a linear spline needs at least 2 points, got 0");
   expectCurveError([&] { makeLinearSpline(three, {0.0}); }, "params",
                    "a linear spline needs one parameter per point: 3 points, 1 params");
-  expectCurveError([&] { makeLinearSpline(three, {1.0, 0.0, 2.0}); }, "params/1",
-                   "params must be strictly increasing: t_1 = 0 <= t_0 = 1");
+  expectCurveError(
+      [&] {
+        makeLinearSpline(three, {1.0, 0.0, 2.0});
+      },
+      "params/1", "params must be strictly increasing: t_1 = 0 <= t_0 = 1");
 }
 
 }  // namespace

@@ -1,1 +1,7 @@
 # tests for the geometry layer
+ct_add_gtest(geometry_tests
+  SOURCES
+    curve_lowering_test.cpp
+    embree_scene_test.cpp
+    spawn_ray_test.cpp
+  LIBS ct_geometry)

@@ -1,1 +1,12 @@
 # tests for the render layer
+ct_add_gtest(render_tests
+  SOURCES
+    bsdf_test.cpp
+    camera_test.cpp
+    colormap_test.cpp
+    filter_test.cpp
+    lights_test.cpp
+    render_test.cpp
+    render_test_util.cpp
+    sampler_test.cpp
+  LIBS ct_render ct_image ct_geometry ct_scene ct_curves)

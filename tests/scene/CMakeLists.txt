@@ -1,1 +1,12 @@
 # tests for the scene layer
+ct_add_gtest(scene_tests
+  SOURCES
+    curve_parser_test.cpp
+    example_scenes_test.cpp
+    json_document_test.cpp
+    obj_reader_test.cpp
+    overrides_test.cpp
+    scene_errors_test.cpp
+    scene_parser_test.cpp
+    suggest_test.cpp
+  LIBS ct_scene nlohmann_json::nlohmann_json)

@@ -1,0 +1,39 @@
+#pragma once
+// Text drawn into images with OpenImageIO's text rendering (FreeType), by
+// default in DejaVu Sans. Used for sheet headers and captions and for the
+// labels of blending-function plots.
+
+#include "image/image_io.h"
+#include "image/image_ops.h"
+
+#include <array>
+#include <string>
+
+namespace ct {
+
+/// Where DejaVu Sans is installed on Debian (package fonts-dejavu-core).
+inline constexpr const char* kDefaultFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+enum class TextAlignX { Left, Center, Right };
+enum class TextAlignY { Top, Center, Bottom, Baseline };
+
+struct TextStyle {
+  int size = 16;                              ///< nominal font height in pixels
+  std::array<float, 3> color{0.0f, 0.0f, 0.0f};  ///< in the image's own colour space
+  std::string font;                           ///< .ttf path; empty = kDefaultFontPath
+};
+
+/// The font file a style uses; ImageError when it does not exist.
+std::string resolveFont(const TextStyle& style);
+
+/// Width and height in pixels of the text's ink box (x, y relative to the left end of the
+/// baseline, y down). ImageError when the font cannot be loaded.
+PixelRect measureText(const std::string& text, const TextStyle& style);
+
+/// Draws UTF-8 `text` "over" the image's colour channels (the first three; a channel named
+/// "A" is raised to the text's coverage) with (x, y) the anchor point chosen by the
+/// alignment. Text outside the image is clipped. ImageError when the font cannot be loaded.
+void drawText(Image& image, int x, int y, const std::string& text, const TextStyle& style,
+              TextAlignX alignX = TextAlignX::Left, TextAlignY alignY = TextAlignY::Baseline);
+
+}  // namespace ct

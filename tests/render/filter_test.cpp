@@ -1,0 +1,100 @@
+#include "render/filter.h"
+#include "render/film.h"
+#include "render/sampler.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace ct {
+namespace {
+
+TEST(Filter, BlackmanHarrisIsOneAtCentreAndNearZeroAtRadius) {
+  const PixelFilter2D f(PixelFilter::BlackmanHarris, 1.5);
+  // a0 + a1 + a2 + a3 = 1 and a0 - a1 + a2 - a3 = 6e-5.
+  EXPECT_NEAR(f.evaluate1D(0.0f), 1.0f, 1e-6f);
+  EXPECT_NEAR(f.evaluate1D(1.5f), 6e-5f, 1e-5f);
+  EXPECT_EQ(f.evaluate1D(1.6f), 0.0f);
+}
+
+TEST(Filter, BoxSamplesThePixelWithUnitWeight) {
+  const PixelFilter2D f(PixelFilter::Box, 3.0);
+  EXPECT_FLOAT_EQ(f.radius(), 0.5f);
+  float w = 0.0f;
+  const glm::vec2 o = f.sample({0.25f, 0.9f}, w);
+  EXPECT_FLOAT_EQ(w, 1.0f);
+  EXPECT_FLOAT_EQ(o.x, -0.25f);
+  EXPECT_FLOAT_EQ(o.y, 0.4f);
+}
+
+TEST(Filter, ImportanceSamplingReproducesFilteredMoments) {
+  // E[w g] / E[w] over filter samples must equal int f g / int f, computed here by
+  // quadrature of the separable filter for g(x, y) = x^2 and g = cos(2x) (1 + y).
+  for (PixelFilter type : {PixelFilter::Gaussian, PixelFilter::BlackmanHarris}) {
+    const PixelFilter2D f(type, 1.5);
+    double num1 = 0.0, num2 = 0.0, den = 0.0;
+    const int n = 4000;
+    for (int i = 0; i < n; ++i) {
+      const double x = -1.5 + 3.0 * (i + 0.5) / n;
+      const double fx = f.evaluate1D(static_cast<float>(x));
+      num1 += fx * x * x;
+      num2 += fx * std::cos(2.0 * x);
+      den += fx;
+    }
+    const double expectX2 = num1 / den;           // y integrates out
+    const double expectCos = num2 / den * 1.0;    // E[1 + y] = 1 by symmetry
+    double sw = 0.0, s1 = 0.0, s2 = 0.0;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (int i = 0; i < 200000; ++i) {
+      float w = 0.0f;
+      const glm::vec2 o = f.sample({u(rng), u(rng)}, w);
+      ASSERT_LE(std::abs(o.x), 1.5f);
+      ASSERT_LT(w, 2.5f);  // weights stay bounded (exactly 1 at bin centres)
+      sw += w;
+      s1 += w * o.x * o.x;
+      s2 += w * std::cos(2.0 * o.x) * (1.0 + o.y);
+    }
+    EXPECT_NEAR(sw / 200000.0, 1.0, 0.01);  // nearly exact importance sampling
+    EXPECT_NEAR(s1 / sw, expectX2, 0.01 * expectX2);
+    EXPECT_NEAR(s2 / sw, expectCos, 0.01);
+  }
+}
+
+TEST(Film, AccumulatorMatchesTwoPassStatistics) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 2.0f), uw(0.5f, 1.5f);
+  std::vector<float> L, W;
+  PixelAccumulator acc;
+  for (int i = 0; i < 50; ++i) {
+    SampleResult s;
+    s.radiance = glm::vec3(u(rng), 1.0f, 0.0f);
+    s.alpha = i % 2 == 0 ? 1.0f : 0.0f;
+    L.push_back(s.radiance.x);
+    W.push_back(uw(rng));
+    acc.add(s, W.back());
+  }
+  // Two-pass reference: weighted mean, then n/(n-1) sum w^2 (L - mu)^2 / (sum w)^2.
+  double sw = 0.0, swl = 0.0, swa = 0.0;
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    sw += W[i];
+    swl += W[i] * L[i];
+    swa += W[i] * (i % 2 == 0 ? 1.0 : 0.0);
+  }
+  const double mu = swl / sw;
+  double ss = 0.0;
+  for (std::size_t i = 0; i < L.size(); ++i) ss += W[i] * W[i] * (L[i] - mu) * (L[i] - mu);
+  const double var = ss / (sw * sw) * 50.0 / 49.0;
+  PixelValue p;
+  acc.resolve(p);
+  EXPECT_NEAR(p.color.x, mu, 1e-6);
+  EXPECT_FLOAT_EQ(p.color.y, 1.0f);
+  EXPECT_NEAR(p.variance.x, var, 1e-7);
+  EXPECT_NEAR(p.variance.y, 0.0, 1e-9);  // constant channel
+  EXPECT_NEAR(p.alpha, swa / sw, 1e-6);
+}
+
+}  // namespace
+}  // namespace ct

@@ -1,0 +1,90 @@
+// The located JSON document: every value and key has the line and column where it starts.
+
+#include "scene/json_document.h"
+
+#include "scene_test_support.h"
+
+using ct::test::lineColOf;
+
+namespace {
+
+void expectAt(const ct::json::Document& doc, const std::string& text, const std::string& pointer,
+              const std::string& needle, int occurrence = 0) {
+  const ct::SourceLoc loc = doc.valueLoc(pointer);
+  const auto [line, col] = lineColOf(text, needle, occurrence);
+  EXPECT_EQ(loc.line, line) << pointer;
+  EXPECT_EQ(loc.column, col) << pointer;
+  EXPECT_EQ(loc.path, pointer);
+  EXPECT_EQ(loc.file, "doc.json");
+}
+
+}  // namespace
+
+TEST(JsonDocument, EveryValueIsLocated) {
+  const std::string text =
+      "{\n"
+      "  \"a\": 1,\n"
+      "  \"b\":   [true, false, null, -2.5e3, \"s\\\"q\"],\n"
+      "  /* comment */ \"c\": {\"d~e/f\": {\"g\": []}},\n"
+      "  \"h\": 12345678901234567890\n"
+      "}";
+  const ct::json::Document doc(text, "doc.json");
+  expectAt(doc, text, "", "{");
+  expectAt(doc, text, "/a", "1");
+  expectAt(doc, text, "/b", "[true");
+  expectAt(doc, text, "/b/0", "true");
+  expectAt(doc, text, "/b/1", "false");
+  expectAt(doc, text, "/b/2", "null");
+  expectAt(doc, text, "/b/3", "-2.5e3");
+  expectAt(doc, text, "/b/4", "\"s\\\"q\"");
+  expectAt(doc, text, "/c", "{\"d~e");
+  expectAt(doc, text, "/c/d~0e~1f", "{\"g\"");
+  expectAt(doc, text, "/c/d~0e~1f/g", "[]");
+  expectAt(doc, text, "/h", "12345678901234567890");
+  // Keys are located too.
+  const ct::SourceLoc key = doc.keyLoc("/c/d~0e~1f/g");
+  EXPECT_EQ(key.line, 4);
+  EXPECT_EQ(key.column, lineColOf(text, "\"g\"").second);
+  // And the DOM is what the text says.
+  EXPECT_EQ(doc.root()["b"][4].get<std::string>(), "s\"q");
+  EXPECT_EQ(doc.root()["h"].get<std::uint64_t>(), 12345678901234567890ULL);
+  // Keys keep file order.
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : doc.root().items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"a", "b", "c", "h"}));
+}
+
+TEST(JsonDocument, NumberAtEndOfInputAndBeforeComment) {
+  {
+    const std::string text = "  42";
+    const ct::json::Document doc(text, "doc.json");
+    expectAt(doc, text, "", "42");
+  }
+  {
+    const std::string text = "[1//c\n,22/*x*/]";
+    const ct::json::Document doc(text, "doc.json");
+    expectAt(doc, text, "/0", "1");
+    expectAt(doc, text, "/1", "22");
+  }
+}
+
+TEST(JsonDocument, ManyValuesStayConsistent) {
+  // A generated document: the location of /k/i is found independently by search.
+  std::string text = "{\"k\": [\n";
+  for (int i = 0; i < 500; ++i)
+    text += std::string(i ? ",\n" : "") + std::string(static_cast<std::size_t>(i % 7), ' ') + "[" +
+            std::to_string(i) + ".5, \"v" + std::to_string(i) + "\"]";
+  text += "\n]}";
+  const ct::json::Document doc(text, "doc.json");
+  for (int i = 0; i < 500; i += 37) {
+    std::string element = "/k/";
+    element += std::to_string(i);
+    std::string number = "[";
+    number += std::to_string(i);
+    std::string str = "\"v";
+    str += std::to_string(i);
+    expectAt(doc, text, element + "/0", number + ".5");
+    const ct::SourceLoc s = doc.valueLoc(element + "/1");
+    EXPECT_EQ(s.column, lineColOf(text, str + "\"").second);
+  }
+}

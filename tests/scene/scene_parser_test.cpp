@@ -1,0 +1,175 @@
+// The non-curve sections of a scene: values, defaults, materials, objects.
+
+#include "scene_test_support.h"
+
+#include <filesystem>
+#include <fstream>
+
+using ct::Vec3;
+
+TEST(SceneParser, EmptySceneHasTheDocumentedDefaults) {
+  const ct::SceneDesc s = ct::parseScene("{}", "empty.json");
+  EXPECT_EQ(s.file, "empty.json");
+  EXPECT_EQ(s.camera.type, ct::CameraDesc::Type::Perspective);
+  EXPECT_EQ(s.camera.eye, Vec3(0, 0, 5));
+  EXPECT_DOUBLE_EQ(s.camera.fov, 40.0);
+  EXPECT_EQ(s.film.width, 640);
+  EXPECT_EQ(s.film.height, 360);
+  EXPECT_EQ(s.film.spp, 16);
+  EXPECT_EQ(s.film.tonemap, ct::Tonemap::Filmic);
+  EXPECT_DOUBLE_EQ(s.film.filterRadius, 1.5);
+  EXPECT_EQ(s.integrator.type, ct::IntegratorDesc::Type::Path);
+  EXPECT_EQ(s.background, Vec3(0));
+  ASSERT_EQ(s.materials.size(), 1u);
+  EXPECT_EQ(s.materials[0].name, "default");
+  EXPECT_EQ(s.materials[0].type, ct::MaterialDesc::Type::Diffuse);
+  EXPECT_EQ(s.materials[0].color, Vec3(0.8));
+  EXPECT_TRUE(s.curves.empty());
+  EXPECT_TRUE(s.lights.empty());
+}
+
+TEST(SceneParser, CameraFilmIntegrator) {
+  const ct::SceneDesc s = ct::parseScene(R"({
+    // comments are allowed
+    "camera": {"type": "orthographic", "eye": [1, 2, 3], "look_at": [0, 0, 0], "up": [0, 0, 1],
+               "fov": 30, "height": 4.5, "aperture": 0.1, "focus_distance": 3},
+    "film": {"resolution": [320, 200], "spp": 64, "seed": 18446744073709551615, "exposure": -1.5,
+             "tonemap": "clamp", "transparent": true, "filter": "box", "outputs": ["a.exr", "a.png"],
+             "aovs": ["depth", "t"], "half_float": false},
+    "integrator": {"type": "debug", "debug": "curvature", "max_depth": 3, "ao_distance": 2},
+    "background": [0.1, 0.2, 0.3]
+  })",
+                                         "s.json");
+  EXPECT_EQ(s.camera.type, ct::CameraDesc::Type::Orthographic);
+  EXPECT_EQ(s.camera.eye, Vec3(1, 2, 3));
+  EXPECT_EQ(s.camera.up, Vec3(0, 0, 1));
+  EXPECT_DOUBLE_EQ(s.camera.fov, 30);
+  EXPECT_DOUBLE_EQ(s.camera.height, 4.5);
+  EXPECT_DOUBLE_EQ(s.camera.aperture, 0.1);
+  EXPECT_DOUBLE_EQ(s.camera.focusDistance, 3);
+  EXPECT_EQ(s.film.width, 320);
+  EXPECT_EQ(s.film.height, 200);
+  EXPECT_EQ(s.film.spp, 64);
+  EXPECT_EQ(s.film.seed, 18446744073709551615ULL);
+  EXPECT_DOUBLE_EQ(s.film.exposure, -1.5);
+  EXPECT_EQ(s.film.tonemap, ct::Tonemap::Clamp);
+  EXPECT_TRUE(s.film.transparent);
+  EXPECT_EQ(s.film.filter, ct::PixelFilter::Box);
+  EXPECT_DOUBLE_EQ(s.film.filterRadius, 0.5);
+  EXPECT_EQ(s.film.outputs, (std::vector<std::string>{"a.exr", "a.png"}));
+  EXPECT_EQ(s.film.aovs, (std::vector<ct::Aov>{ct::Aov::Depth, ct::Aov::CurveParam}));
+  EXPECT_FALSE(s.film.halfFloat);
+  EXPECT_EQ(s.integrator.type, ct::IntegratorDesc::Type::Debug);
+  EXPECT_EQ(s.integrator.debug, ct::IntegratorDesc::Debug::Curvature);
+  EXPECT_EQ(s.integrator.maxDepth, 3);
+  EXPECT_DOUBLE_EQ(s.integrator.aoDistance, 2);
+  EXPECT_EQ(s.background, Vec3(0.1, 0.2, 0.3));
+}
+
+TEST(SceneParser, GreyBackgroundAndSkyBackground) {
+  EXPECT_EQ(ct::parseScene(R"({"background": 0.5})", "s.json").background, Vec3(0.5));
+  const ct::SceneDesc s = ct::parseScene(
+      R"({"background": {"type": "sky", "horizon_color": [1, 1, 1], "zenith_color": [0.2, 0.4, 1], "intensity": 2}})",
+      "s.json");
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].type, ct::LightDesc::Type::Sky);
+  EXPECT_EQ(s.lights[0].zenithColor, Vec3(0.2, 0.4, 1));
+  EXPECT_DOUBLE_EQ(s.lights[0].intensity, 2);
+  // Without a type, a background object is a sky.
+  EXPECT_EQ(ct::parseScene(R"({"background": {"zenith_color": 0.5}})", "s.json").lights.at(0).type,
+            ct::LightDesc::Type::Sky);
+  EXPECT_NE(ct::test::parseError(R"({"background": {"type": "point"}})").detail().find("`sky` or `environment`"),
+            std::string::npos);
+}
+
+TEST(SceneParser, Lights) {
+  const std::string text = R"({"lights": [
+    {"type": "distant", "direction": [0, 2, 0], "color": [1, 0.9, 0.8], "intensity": 3, "angle": 1},
+    {"type": "point", "position": [1, 2, 3]},
+    {"type": "sphere", "position": [0, 4, 0], "radius": 0.25},
+    {"type": "quad", "position": [-1, 3, -1], "edge1": [2, 0, 0], "edge2": [0, 0, 2]},
+    {"type": "sky", "color": 0.5}
+  ]})";
+  const ct::SceneDesc s = ct::parseScene(text, "s.json");
+  ASSERT_EQ(s.lights.size(), 5u);
+  EXPECT_EQ(s.lights[0].type, ct::LightDesc::Type::Distant);
+  EXPECT_EQ(s.lights[0].direction, Vec3(0, 1, 0));  // normalised
+  EXPECT_EQ(s.lights[0].color, Vec3(1, 0.9, 0.8));
+  EXPECT_DOUBLE_EQ(s.lights[0].intensity, 3);
+  EXPECT_DOUBLE_EQ(s.lights[0].angle, 1);
+  EXPECT_EQ(s.lights[0].loc.path, "/lights/0");
+  EXPECT_EQ(s.lights[0].loc.line, ct::test::lineColOf(text, "{\"type\": \"distant\"").first);
+  EXPECT_EQ(s.lights[1].position, Vec3(1, 2, 3));
+  EXPECT_DOUBLE_EQ(s.lights[2].radius, 0.25);
+  EXPECT_EQ(s.lights[3].edge2, Vec3(0, 0, 2));
+  EXPECT_EQ(s.lights[4].color, Vec3(0.5));
+}
+
+TEST(SceneParser, MaterialsByNameWithDefaultFirst) {
+  const ct::SceneDesc s = ct::parseScene(R"({
+    "materials": {
+      "gold": {"type": "conductor", "color": [1, 0.8, 0.3], "roughness": 0.2},
+      "shell": {"type": "plastic", "ior": 1.6},
+      "lamp": {"type": "emissive", "emission": 5}
+    },
+    "objects": [{"type": "sphere", "radius": 2, "center": [0, 1, 0], "material": "lamp"}]})",
+                                         "s.json");
+  ASSERT_EQ(s.materials.size(), 4u);
+  EXPECT_EQ(s.materials[0].name, "default");
+  EXPECT_EQ(s.materials[1].name, "gold");  // file order is kept
+  EXPECT_EQ(s.materials[1].type, ct::MaterialDesc::Type::Conductor);
+  EXPECT_DOUBLE_EQ(s.materials[1].roughness, 0.2);
+  EXPECT_EQ(s.materials[2].name, "shell");
+  EXPECT_DOUBLE_EQ(s.materials[2].ior, 1.6);
+  EXPECT_EQ(s.materials[3].type, ct::MaterialDesc::Type::Emissive);
+  EXPECT_DOUBLE_EQ(s.materials[3].emission, 5);
+  EXPECT_EQ(s.objects.at(0).material, 3);
+  // A file's own "default" replaces the built-in one, still at index 0.
+  const ct::SceneDesc d =
+      ct::parseScene(R"({"materials": {"x": {}, "default": {"color": 0.1}}})", "s.json");
+  ASSERT_EQ(d.materials.size(), 2u);
+  EXPECT_EQ(d.materials[0].name, "default");
+  EXPECT_EQ(d.materials[0].color, Vec3(0.1));
+  EXPECT_NE(ct::test::parseError(R"({"materials": {"m": {"type": "diffuse", "roughness": 0.1}}})")
+                .detail()
+                .find("does not apply to a `diffuse` material"),
+            std::string::npos);
+}
+
+TEST(SceneParser, ObjectsIncludingObjMesh) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ct_scene_parser_mesh";
+  std::filesystem::create_directories(dir / "meshes");
+  // A unit square as one quad face, written with v/t/n and a negative index.
+  std::ofstream(dir / "meshes" / "square.obj")
+      << "# square\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1 -1/1\n";
+  const ct::SceneDesc s = ct::parseScene(R"({"objects": [
+      {"type": "sphere", "center": [0, 1, 0], "radius": 0.5},
+      {"type": "quad", "corner": [-5, 0, -5], "edge1": [10, 0, 0], "edge2": [0, 0, 10]},
+      {"type": "mesh", "file": "meshes/square.obj", "transform": {"translate": [0, 0, 2]}}]})",
+                                         (dir / "scene.json").string());
+  ASSERT_EQ(s.objects.size(), 3u);
+  EXPECT_EQ(s.objects[0].type, ct::ObjectDesc::Type::Sphere);
+  EXPECT_DOUBLE_EQ(s.objects[0].radius, 0.5);
+  EXPECT_EQ(s.objects[1].edge1, Vec3(10, 0, 0));
+  const ct::ObjectDesc& m = s.objects[2];
+  EXPECT_EQ(m.type, ct::ObjectDesc::Type::Mesh);
+  ASSERT_EQ(m.vertices.size(), 4u);
+  EXPECT_EQ(m.vertices[2], Vec3(1, 1, 2));
+  ASSERT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
+  EXPECT_EQ(m.triangles[1], (std::array<std::uint32_t, 3>{0, 2, 3}));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SceneParser, LoadSceneReadsTheFile) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ct_scene_parser_load";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "x.json").string();
+  std::ofstream(path) << R"({"curves": [{"type": "circle", "name": "c"}], "film": {"spp": 3}})";
+  const ct::SceneDesc s = ct::loadScene(path, {{"/film/spp", "5"}});
+  EXPECT_EQ(s.file, path);
+  EXPECT_EQ(s.film.spp, 5);
+  ASSERT_EQ(s.curves.size(), 1u);
+  EXPECT_EQ(s.curves[0].loc.file, path);
+  std::filesystem::remove_all(dir);
+}
