@@ -1,9 +1,13 @@
 # The curvetrace executable: one thin driver per subcommand.
 add_executable(curvetrace
   main.cpp
+  batch_command.cpp
   diff_command.cpp
+  plot_basis_command.cpp
   render_command.cpp
   sample_command.cpp
+  scene_jobs.cpp
+  sheet_command.cpp
 )
 target_compile_definitions(curvetrace PRIVATE CT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(curvetrace PRIVATE ct_render ct_image ct_geometry ct_scene ct_curves

@@ -17,5 +17,8 @@ using Action = std::function<int()>;
 void registerSampleCommand(CLI::App& app, Action& action);
 void registerRenderCommand(CLI::App& app, Action& action);
 void registerDiffCommand(CLI::App& app, Action& action);
+void registerSheetCommand(CLI::App& app, Action& action);
+void registerPlotBasisCommand(CLI::App& app, Action& action);
+void registerBatchCommand(CLI::App& app, Action& action);
 
 }  // namespace ct::cli

@@ -1,4 +1,4 @@
-// curvetrace: ray-traced curves. Subcommands: sample, render, diff.
+// curvetrace: ray-traced curves. Subcommands: sample, render, diff, sheet, plot-basis, batch.
 
 #include "cli/commands.h"
 #include "curves/check.h"
@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   ct::cli::registerSampleCommand(app, action);
   ct::cli::registerRenderCommand(app, action);
   ct::cli::registerDiffCommand(app, action);
+  ct::cli::registerSheetCommand(app, action);
+  ct::cli::registerPlotBasisCommand(app, action);
+  ct::cli::registerBatchCommand(app, action);
 
   try {
     app.parse(argc, argv);

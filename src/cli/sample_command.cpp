@@ -376,7 +376,8 @@ void registerSampleCommand(CLI::App& app, Action& action) {
       "(or at --at values) and print t, position and optionally derivatives; or print their\n"
       "cubic Bezier conversion with the achieved error (--bezier).");
   cmd->add_option("FILE", opts->file, "scene file (JSON)")->required();
-  cmd->add_option("--curve", opts->curves, "only the curve with this name (repeatable)");
+  cmd->add_option("--curve", opts->curves, "only the curve with this name (repeatable)")
+      ->allow_extra_args(false);
   auto* samples = cmd->add_option("-n,--samples", opts->samples,
                                   "samples per curve, evenly spaced over its domain including "
                                   "both ends (default 101)");
@@ -394,7 +395,8 @@ void registerSampleCommand(CLI::App& app, Action& action) {
                               "else 1e-4 of its bounding-box diagonal)")
                   ->check(CLI::PositiveNumber);
   cmd->add_option("-o,--output", opts->output, "write to this file (atomically) instead of stdout");
-  cmd->add_option("--set", opts->sets, "override a scene value: /json/pointer=value (repeatable)");
+  cmd->add_option("--set", opts->sets, "override a scene value: /json/pointer=value (repeatable)")
+      ->allow_extra_args(false);
   at->excludes(samples);
   bezier->excludes(samples)->excludes(at)->excludes(deriv);
   tol->needs(bezier);

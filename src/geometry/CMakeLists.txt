@@ -6,6 +6,7 @@ add_library(ct_geometry STATIC
   embree_handles.cpp
   embree_hits.cpp
   embree_scene.cpp
+  flat_tessellation.cpp
   overlay_geometry.cpp
   radius_profile.cpp
   ray_offset.cpp

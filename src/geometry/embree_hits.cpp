@@ -243,25 +243,8 @@ Ray EmbreeTraceableScene::spawnRay(const SurfaceHit& from, const Vec3f& dir, flo
   r.direction = dir;
   r.tnear = 0.0f;  // the origin offset alone keeps the ray off its surface (ray_offset.h)
   r.tfar = tfar;
-  const float eps = surfaceOffset(from.position, from.radius, m_sceneScale);
-  if (from.geomID < m_geoms.size() && m_geoms[from.geomID].kind == GeomKind::Curve) {
-    const std::uint32_t curve = m_geoms[from.geomID].index;
-    const CurveBuffers& b = m_curves[curve];
-    if (b.style == CurveStyle::Flat && from.primID < b.segmentCount()) {
-      // Start on the virtual tube the ribbon stands for, on the side dir leaves into.
-      const ParamRange& range = b.segmentRange[from.primID];
-      const double len = range.t1 - range.t0;
-      const double u = len > 0.0 ? std::clamp((from.curveParam - range.t0) / len, 0.0, 1.0) : 0.0;
-      const SegmentPoint sp = evaluateSegment(b, from.primID, u);
-      const Vec3 normal(from.geometricNormal);
-      const Vec3 tangent = safeNormalize(sp.d1, Vec3(from.tangent));
-      const Vec3 side = perpendicularPart(Vec3(dir), tangent, normal);
-      const double offset = sp.r + static_cast<double>(eps) + static_cast<double>(m_curveInfo[curve].flatMargin);
-      r.origin = toF(sp.p + offset * side);
-      return r;
-    }
-  }
-  r.origin = offsetAlongNormal(from.position, from.geometricNormal, dir, eps);
+  r.origin = offsetAlongNormal(from.position, from.geometricNormal, dir,
+                               surfaceOffset(from.position, from.radius, m_sceneScale));
   return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include "curves/check.h"
 #include "geometry/curve_checks.h"
+#include "geometry/flat_tessellation.h"
 #include "geometry/curve_lowering.h"
 #include "geometry/overlay_geometry.h"
 
@@ -113,7 +114,7 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   }
   m_errors.attach(m_device.get());
   m_scene = SceneRef(rtcNewScene(m_device.get()));
-  // Robust traversal: no hits lost at the seams of the BVH by fast-math shortcuts.
+  // Robust mode: Embree avoids optimisations that reduce arithmetic accuracy.
   rtcSetSceneFlags(m_scene.get(), RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(m_scene.get(), RTC_BUILD_QUALITY_MEDIUM);
   m_errors.throwIfError("creating the scene");
@@ -165,8 +166,7 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
     CurveInfo& info = m_curveInfo[i];
     info.material = desc.curves[i].material;
     if (m_curves[i].style == CurveStyle::Flat) {
-      info.tessellationRate = flatTessellationRate(m_curves[i], desc.camera, options.imageHeight);
-      info.flatMargin = static_cast<float>(flatChordDeviation(m_curves[i], info.tessellationRate));
+      info.tessellationRate = prepareFlatCurve(m_curves[i], desc.camera, options.imageHeight);
     }
   };
   // Curves are independent; the result does not depend on the order or thread count.
@@ -208,13 +208,9 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
       m_aux.push_back(a);
       m_auxVertices.push_back(xyzr(s.p, s.r));
     };
-    if (b.basis == CurveBasis::Linear) {
-      // Embree's round linear segments end in a sphere and join through spheres,
-      // but the first one starts open: close it with a full sphere (the cone from a
-      // radius r0 touches that sphere along a circle that is not its equator).
-      if (cd.endCaps && !closed) add(s0, Vec3(0.0), t0, b.segmentRange.front().t0);
-      continue;
-    }
+    // Embree's round linear curves already have spheres at both ends and at the
+    // joints (given the neighbour flags); they cannot be drawn open.
+    if (b.basis == CurveBasis::Linear) continue;
     // Swept circles end in open rims: hemispheres facing out along the end tangents.
     if (cd.endCaps && !closed) {
       add(s0, -t0, t0, b.segmentRange.front().t0);
@@ -264,8 +260,6 @@ void EmbreeTraceableScene::addOverlays(const SceneDesc& desc) {
       m_lines.flags.push_back(f);
       m_lines.records.push_back({ch.curveIndex, ch.params[k], ch.params[k + 1], ch.material});
     }
-    // Round linear chains start open (see addCurveSpheres).
-    addSphere(ch.points.front(), ch.radius, ch.curveIndex, ch.params.front(), ch.material);
   }
   for (const OverlayCone& c : og.cones) {
     m_cones.indices.push_back(static_cast<std::uint32_t>(m_cones.vertices.size()));

@@ -47,7 +47,6 @@ class EmbreeTraceableScene final : public TraceableScene {
   struct CurveInfo {
     int material = 0;
     int tessellationRate = 0;
-    float flatMargin = 0.0f;  ///< flat curves: chord deviation added to the spawn offset
   };
   /// A sphere belonging to a curve: end cap (a hemisphere facing `axis`), kink
   /// joint or overlay point (full spheres, axis = 0).

@@ -23,8 +23,11 @@ struct SurfaceHit {
   enum class Kind { Curve, Overlay, Object } kind = Kind::Object;
   float distance = 0.0f;        ///< ray parameter of the hit
   Vec3f position{0.0f};
-  Vec3f geometricNormal{0.0f};  ///< true surface normal, facing against the ray for flat ribbons
-  Vec3f shadingNormal{0.0f};
+  /// True unit surface normal: outward on closed surfaces (round tubes and their caps,
+  /// spheres, cones; so it faces along the ray when a tube is hit from inside), facing
+  /// against the ray on two-sided ones (flat and oriented ribbons, quads, meshes).
+  Vec3f geometricNormal{0.0f};
+  Vec3f shadingNormal{0.0f};    ///< on the side of geometricNormal; flat curves: the normal of the tube they stand for
   Vec3f tangent{0.0f};          ///< unit curve direction dp/dt for curves, a surface tangent otherwise
   std::uint32_t curveIndex = 0;   ///< index into SceneDesc::curves (Curve and Overlay hits)
   std::uint32_t objectIndex = 0;  ///< index into SceneDesc::objects (Object hits)

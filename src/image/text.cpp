@@ -10,6 +10,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <filesystem>
 
@@ -25,17 +26,101 @@ std::string resolveFont(const TextStyle& style) {
 
 namespace {
 
+/// A piece of text drawn at one size, its baseline origin at (dx, dy) from the text's origin.
+struct Run {
+  std::string text;
+  int size = 16;
+  int dx = 0;
+  int dy = 0;
+  OIIO::ROI ink;  ///< relative to the run's own origin
+};
+
+/// ASCII with every other byte sequence (a UTF-8 character) replaced by one '?'.
+std::string asciiOnly(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      out += (c < 0x20 && c != '\n') ? ' ' : static_cast<char>(c);
+    } else if ((c & 0xC0) != 0x80) {
+      out += '?';  // lead byte of a multi-byte character; continuation bytes are dropped
+    }
+  }
+  return out;
+}
+
 OIIO::ROI inkBox(const std::string& text, int size, const std::string& font) {
   const OIIO::ROI box = OIIO::ImageBufAlgo::text_size(text, size, font);
   if (!box.defined()) throw ImageError("cannot measure text with font " + font + ": " + OIIO::geterror());
   return box;
 }
 
+/// Splits into normal and subscript runs and places them along the baseline.
+std::vector<Run> layoutRuns(const std::string& raw, const TextStyle& style, const std::string& font) {
+  const std::string text = asciiOnly(raw);
+  std::vector<std::pair<std::string, bool>> parts;  // (text, subscript)
+  if (!style.subscripts) {
+    parts.emplace_back(text, false);
+  } else {
+    std::string cur;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] != '_' || i + 1 >= text.size()) {
+        cur += text[i];
+        continue;
+      }
+      if (!cur.empty()) parts.emplace_back(cur, false), cur.clear();
+      std::string sub;
+      if (text[i + 1] == '{') {
+        const std::size_t close = text.find('}', i + 2);
+        const std::size_t end = close == std::string::npos ? text.size() : close;
+        sub = text.substr(i + 2, end - i - 2);
+        i = end;
+      } else {
+        sub = text.substr(i + 1, 1);
+        i += 1;
+      }
+      if (!sub.empty()) parts.emplace_back(sub, true);
+    }
+    if (!cur.empty()) parts.emplace_back(cur, false);
+  }
+  std::vector<Run> runs;
+  int pen = 0;
+  for (const auto& [part, sub] : parts) {
+    if (part.find_first_not_of(" \n") == std::string::npos) {  // no ink to measure
+      pen += static_cast<int>(part.size()) * std::max(1, style.size * 3 / 10);
+      continue;
+    }
+    Run r;
+    r.text = part;
+    r.size = sub ? std::max(4, static_cast<int>(std::lround(0.7 * style.size))) : style.size;
+    r.dy = sub ? static_cast<int>(std::lround(0.25 * style.size)) : 0;
+    r.ink = inkBox(part, r.size, font);
+    r.dx = pen;
+    // The ink box ends at the last glyph's ink; leave a small letter gap before the next run.
+    pen += r.ink.xend + std::max(1, r.size / 10);
+    runs.push_back(std::move(r));
+  }
+  return runs;
+}
+
+/// Union of the runs' ink boxes relative to the text's origin.
+OIIO::ROI unionBox(const std::vector<Run>& runs) {
+  int x0 = INT_MAX, y0 = INT_MAX, x1 = INT_MIN, y1 = INT_MIN;
+  for (const Run& r : runs) {
+    x0 = std::min(x0, r.dx + r.ink.xbegin);
+    x1 = std::max(x1, r.dx + r.ink.xend);
+    y0 = std::min(y0, r.dy + r.ink.ybegin);
+    y1 = std::max(y1, r.dy + r.ink.yend);
+  }
+  if (runs.empty()) return OIIO::ROI(0, 0, 0, 0);
+  return OIIO::ROI(x0, x1, y0, y1);
+}
+
 }  // namespace
 
 PixelRect measureText(const std::string& text, const TextStyle& style) {
   if (text.empty()) return {};
-  const OIIO::ROI box = inkBox(text, style.size, resolveFont(style));
+  const OIIO::ROI box = unionBox(layoutRuns(text, style, resolveFont(style)));
   return {box.xbegin, box.ybegin, box.width(), box.height()};
 }
 
@@ -43,17 +128,22 @@ void drawText(Image& image, int x, int y, const std::string& text, const TextSty
               TextAlignY alignY) {
   if (text.empty() || image.width <= 0 || image.height <= 0) return;
   const std::string font = resolveFont(style);
-  const OIIO::ROI box = inkBox(text, style.size, font);
+  const std::vector<Run> runs = layoutRuns(text, style, font);
+  const OIIO::ROI box = unionBox(runs);
+  if (box.width() <= 0 || box.height() <= 0) return;
 
-  // Coverage buffer with a one-pixel border; the baseline origin sits at (ox, oy) in it.
+  // Coverage buffer with a one-pixel border; the text's origin sits at (ox, oy) in it.
   constexpr int kPad = 1;
   const int bw = box.width() + 2 * kPad, bh = box.height() + 2 * kPad;
   OIIO::ImageBuf coverage(OIIO::ImageSpec(bw, bh, 1, OIIO::TypeDesc::FLOAT));
   OIIO::ImageBufAlgo::zero(coverage);
   const int ox = kPad - box.xbegin, oy = kPad - box.ybegin;
   const float white = 1.0f;
-  if (!OIIO::ImageBufAlgo::render_text(coverage, ox, oy, text, style.size, font, OIIO::cspan<float>(&white, 1)))
-    throw ImageError("cannot render text with font " + font + ": " + coverage.geterror());
+  for (const Run& r : runs) {
+    if (!OIIO::ImageBufAlgo::render_text(coverage, ox + r.dx, oy + r.dy, r.text, r.size, font,
+                                         OIIO::cspan<float>(&white, 1)))
+      throw ImageError("cannot render text with font " + font + ": " + coverage.geterror());
+  }
 
   // Image position of the buffer's top-left pixel, from the ink-box alignment.
   int left = x;

@@ -40,6 +40,7 @@ class Bsdf {
   /// Draws wi; uLobe picks the lobe of layered materials. False when nothing is reflected.
   bool sample(const glm::vec3& wo, float uLobe, glm::vec2 u, BsdfSample& out) const;
 
+  MaterialDesc::Type type() const { return m_type; }
   bool isEmissive() const { return m_type == MaterialDesc::Type::Emissive; }
   /// Emitted radiance (emissive materials; 0 otherwise).
   glm::vec3 emission() const { return m_emission; }

@@ -9,7 +9,8 @@
 namespace ct {
 
 namespace {
-constexpr int kTableSize = 512;
+constexpr int kTableSize = 2048;  // bins of the tabulated filter
+constexpr int kGuideSize = 256;   // entries of the guide table
 }
 
 PixelFilter2D::PixelFilter2D(PixelFilter type, double radius)
@@ -18,15 +19,30 @@ PixelFilter2D::PixelFilter2D(PixelFilter type, double radius)
     throw std::invalid_argument("film: filter radius must be positive, got " + std::to_string(radius));
   }
   if (m_type != PixelFilter::Box) {
-    // Bin weights from the filter at bin centres; sampling the table and
-    // dividing by its pdf leaves a weight that is constant up to the
-    // variation of f inside a bin (tiny at 512 bins).
-    std::vector<float> w(kTableSize);
+    // Tabulate f finely and accumulate it; the guide table jumps straight to
+    // the bin of a level so sampling costs a lookup and a short scan.
+    std::vector<double> w(kTableSize);
+    double sum = 0.0;
     for (int i = 0; i < kTableSize; ++i) {
       const float x = ((static_cast<float>(i) + 0.5f) / kTableSize * 2.0f - 1.0f) * m_radius;
       w[i] = evaluate1D(x);
+      sum += w[i];
     }
-    m_table = Distribution1D(std::move(w));
+    m_meanValue = static_cast<float>(sum / kTableSize);
+    m_cdf.assign(kTableSize + 1, 0.0f);
+    double run = 0.0;
+    for (int i = 0; i < kTableSize; ++i) {
+      run += w[i];
+      m_cdf[i + 1] = static_cast<float>(run / sum);
+    }
+    m_cdf[kTableSize] = 1.0f;
+    m_guide.resize(kGuideSize + 1);
+    int bin = 0;
+    for (int j = 0; j <= kGuideSize; ++j) {
+      const float level = static_cast<float>(j) / kGuideSize;
+      while (bin < kTableSize - 1 && m_cdf[bin + 1] <= level) ++bin;
+      m_guide[j] = bin;
+    }
   }
 }
 
@@ -58,15 +74,21 @@ glm::vec2 PixelFilter2D::sample(glm::vec2 u, float& weight) const {
     weight = 1.0f;
     return {u.x - 0.5f, u.y - 0.5f};
   }
+  // Per axis: find the bin whose cdf interval holds u, place x linearly inside it.
+  const auto sampleAxis = [this](float ui, float& pdf) {
+    int i = m_guide[std::min(static_cast<int>(ui * kGuideSize), kGuideSize - 1)];
+    while (i < kTableSize - 1 && m_cdf[i + 1] <= ui) ++i;
+    const float lo = m_cdf[i], width = m_cdf[i + 1] - lo;
+    const float frac = width > 0.0f ? std::clamp((ui - lo) / width, 0.0f, 1.0f) : 0.5f;
+    pdf = width * kTableSize / (2.0f * m_radius);  // density in pixel units
+    return ((static_cast<float>(i) + frac) / kTableSize * 2.0f - 1.0f) * m_radius;
+  };
   float pdfX = 0.0f, pdfY = 0.0f;
-  int bin = 0;
-  const float x = (m_table.sample(u.x, pdfX, bin) * 2.0f - 1.0f) * m_radius;
-  const float y = (m_table.sample(u.y, pdfY, bin) * 2.0f - 1.0f) * m_radius;
-  // Density of x in pixel units is pdfX / (2 radius); normalise so that the
-  // weight is 1 where the filter equals its tabulated value.
-  const float pdf = pdfX * pdfY / (4.0f * m_radius * m_radius);
-  const float norm = m_table.mean() * m_table.mean();  // (integral of f / (2 radius))^2
-  weight = pdf > 0.0f ? evaluate1D(x) * evaluate1D(y) / (pdf * 4.0f * m_radius * m_radius * norm) : 0.0f;
+  const float x = sampleAxis(u.x, pdfX);
+  const float y = sampleAxis(u.y, pdfY);
+  // f / pdf divided by the filter's integral (2 radius mean) per axis, so the weight is ~1.
+  const float norm = 2.0f * m_radius * m_meanValue;
+  weight = pdfX > 0.0f && pdfY > 0.0f ? evaluate1D(x) * evaluate1D(y) / (pdfX * pdfY * norm * norm) : 0.0f;
   return {x, y};
 }
 

@@ -10,6 +10,8 @@
 
 #include <glm/vec2.hpp>
 
+#include <vector>
+
 namespace ct {
 
 /// A separable, non-negative filter f(x) f(y) on [-radius, radius]^2 (pixels).
@@ -23,8 +25,9 @@ class PixelFilter2D {
   float evaluate1D(float x) const;
   float evaluate(glm::vec2 offset) const { return evaluate1D(offset.x) * evaluate1D(offset.y); }
 
-  /// Offset from the pixel centre distributed approximately like the filter;
-  /// weight = f / pdf (up to a constant, exactly 1 for the box). Pixels average
+  /// Offset from the pixel centre distributed approximately like the filter (per axis,
+  /// piecewise constant over 2048 bins, found through a guide table); weight = f / pdf
+  /// up to a constant, close to 1 (exactly 1 for the box). Pixels average
   /// sum(weight * L) / sum(weight).
   glm::vec2 sample(glm::vec2 u, float& weight) const;
 
@@ -34,7 +37,9 @@ class PixelFilter2D {
  private:
   PixelFilter m_type;
   float m_radius;
-  Distribution1D m_table;  ///< tabulated f over [-radius, radius]
+  std::vector<float> m_cdf;  ///< cumulative integral of the tabulated 1D filter, 0 .. 1
+  std::vector<int> m_guide;  ///< m_guide[j]: the bin holding the level j / (size - 1)
+  float m_meanValue = 1.0f;  ///< integral of f over [-radius, radius] divided by 2 radius
 };
 
 }  // namespace ct

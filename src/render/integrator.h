@@ -4,6 +4,12 @@
 //          vertex (one sample per light), BSDF sampling, and multiple importance
 //          sampling of the two with the power heuristic; at most max_depth
 //          scattering events; Russian roulette from the fourth vertex on.
+//          Caustic clamp: once a path has scattered off a diffuse or plastic
+//          surface, each later contribution is scaled down to a largest colour
+//          component of at most 10. This removes the fireflies of caustic paths
+//          (diffuse -> glossy metal -> small bright light) at the cost of a little
+//          missing energy in caustics; direct light and reflections seen
+//          directly in metals are never clamped.
 // - ao:    ambient occlusion: one cosine-distributed ray of length ao_distance
 //          per sample from the first hit; 1 if it escapes, 0 if it is blocked.
 // - debug: flat colours from the first hit: normal (n/2 + 1/2), curve_id

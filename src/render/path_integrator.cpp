@@ -15,6 +15,16 @@ namespace {
 
 float maxComponent(const glm::vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
 
+/// Largest colour component a single contribution may have once the path has
+/// scattered off a diffuse or plastic surface (see integrator.h).
+constexpr float kCausticClamp = 10.0f;
+
+glm::vec3 clampContribution(const glm::vec3& c, bool clamp) {
+  if (!clamp) return c;
+  const float m = maxComponent(c);
+  return m > kCausticClamp ? c * (kCausticClamp / m) : c;
+}
+
 class PathIntegrator final : public Integrator {
  public:
   explicit PathIntegrator(const IntegratorContext& ctx) : m_ctx(ctx), m_maxDepth(ctx.desc().integrator.maxDepth) {}
@@ -28,6 +38,7 @@ class PathIntegrator final : public Integrator {
     // The previous vertex, for MIS weights of BSDF-sampled rays that reach a light.
     float prevPdf = 0.0f;
     glm::vec3 prevP(0.0f), prevN(0.0f);
+    bool afterDiffuse = false;  // the path has scattered off a diffuse or plastic surface
     Ray ray = cameraRay;
 
     for (int depth = 0;; ++depth) {
@@ -45,7 +56,8 @@ class PathIntegrator final : public Integrator {
           radiance += le;
           result.alpha = 1.0f;
         } else {
-          radiance += beta * le * powerHeuristic(prevPdf, lights[lightIndex]->pdf(prevP, prevN, dir));
+          radiance += clampContribution(
+              beta * le * powerHeuristic(prevPdf, lights[lightIndex]->pdf(prevP, prevN, dir)), afterDiffuse);
         }
         break;
       }
@@ -55,7 +67,8 @@ class PathIntegrator final : public Integrator {
         } else {
           for (const auto& l : lights) {
             if (!l->isInfinite()) continue;
-            radiance += beta * l->radianceFrom(dir) * powerHeuristic(prevPdf, l->pdf(prevP, prevN, dir));
+            radiance += clampContribution(
+                beta * l->radianceFrom(dir) * powerHeuristic(prevPdf, l->pdf(prevP, prevN, dir)), afterDiffuse);
           }
         }
         break;
@@ -70,7 +83,7 @@ class PathIntegrator final : public Integrator {
       }
       if (bsdf.isEmissive()) {
         // Emissive surfaces are not light-sampled, so BSDF sampling alone finds them (weight 1).
-        radiance += beta * bsdf.emission();
+        radiance += clampContribution(beta * bsdf.emission(), afterDiffuse);
         break;
       }
       if (depth >= m_maxDepth) break;
@@ -93,7 +106,7 @@ class PathIntegrator final : public Integrator {
         ++rays;
         if (scene.occluded(shadow)) continue;
         const float w = l->isDelta() ? 1.0f : powerHeuristic(ls.pdf, bsdf.pdf(wo, wiLocal));
-        radiance += beta * f * ls.radiance * (w / ls.pdf);
+        radiance += clampContribution(beta * f * ls.radiance * (w / ls.pdf), afterDiffuse);
       }
 
       // Continue the path by sampling the BSDF.
@@ -107,6 +120,7 @@ class PathIntegrator final : public Integrator {
       prevPdf = bs.pdf;
       prevP = sp.position;
       prevN = sp.ns;
+      afterDiffuse = afterDiffuse || bsdf.type() != MaterialDesc::Type::Conductor;
 
       if (depth >= 3) {
         // Russian roulette: survive with probability ~ throughput, reweight survivors.

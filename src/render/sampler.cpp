@@ -11,6 +11,15 @@ std::uint64_t mix64(std::uint64_t x) {
   return x;
 }
 
+std::uint32_t mix32(std::uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
 std::uint64_t hashValues(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d) {
   // Each step mixes the running state with the next value and a distinct odd
   // constant, so permuted arguments give different hashes.
@@ -43,13 +52,36 @@ std::uint32_t owenScramble(std::uint32_t v, std::uint32_t seed) {
   return reverseBits32(v);
 }
 
-std::uint32_t sobolDim1(std::uint32_t index) {
-  // Direction numbers of the second Sobol dimension: v_0 = 2^31, v_{k+1} = v_k ^ (v_k >> 1).
-  std::uint32_t result = 0;
-  for (std::uint32_t v = 1u << 31; index != 0; index >>= 1, v ^= v >> 1) {
-    if (index & 1u) result ^= v;
+namespace {
+
+/// XOR of the direction numbers selected by one byte of the index, for each of the four bytes.
+struct SobolDim1Tables {
+  std::uint32_t table[4][256];
+  SobolDim1Tables() {
+    // Direction numbers of the second Sobol dimension: v_0 = 2^31, v_{k+1} = v_k ^ (v_k >> 1).
+    std::uint32_t v[32];
+    v[0] = 1u << 31;
+    for (int k = 1; k < 32; ++k) v[k] = v[k - 1] ^ (v[k - 1] >> 1);
+    for (int b = 0; b < 4; ++b) {
+      for (std::uint32_t byte = 0; byte < 256; ++byte) {
+        std::uint32_t r = 0;
+        for (int bit = 0; bit < 8; ++bit) {
+          if (byte & (1u << bit)) r ^= v[8 * b + bit];
+        }
+        table[b][byte] = r;
+      }
+    }
   }
-  return result;
+};
+
+const SobolDim1Tables kSobolDim1;
+
+}  // namespace
+
+std::uint32_t sobolDim1(std::uint32_t index) {
+  // The scrambled indices have all 32 bits in use, so a bytewise table beats the bit loop.
+  return kSobolDim1.table[0][index & 0xffu] ^ kSobolDim1.table[1][(index >> 8) & 0xffu] ^
+         kSobolDim1.table[2][(index >> 16) & 0xffu] ^ kSobolDim1.table[3][index >> 24];
 }
 
 float toUnitFloat(std::uint32_t v) { return static_cast<float>(v >> 8) * 0x1.0p-24f; }
@@ -59,11 +91,12 @@ PixelSampler::PixelSampler(std::uint64_t seed, int x, int y, int sampleIndex)
       m_index(static_cast<std::uint32_t>(sampleIndex)) {}
 
 glm::vec2 PixelSampler::next2D() {
-  const std::uint64_t h = hashValues(m_pixelKey, m_dimension, 0x2d);
+  // One avalanche per dimension pair is enough: the pixel key is already well mixed.
+  const std::uint64_t h = mix64(m_pixelKey ^ (0x9e3779b97f4a7c15ULL * (m_dimension + 1)));
   m_dimension += 2;
   const auto shuffleSeed = static_cast<std::uint32_t>(h);
   const auto seedX = static_cast<std::uint32_t>(h >> 32);
-  const auto seedY = static_cast<std::uint32_t>(mix64(h) >> 32);
+  const std::uint32_t seedY = mix32(seedX ^ 0x6a09e667u);
   // Scrambling the index as a number flips bit j depending only on bits
   // above j, so each aligned block of 2^k indices maps onto an aligned block:
   // the first 2^k samples of a pixel stay a scrambled (0,2)-net.
@@ -74,7 +107,7 @@ glm::vec2 PixelSampler::next2D() {
 }
 
 float PixelSampler::next1D() {
-  const std::uint64_t h = hashValues(m_pixelKey, m_dimension, 0x1d);
+  const std::uint64_t h = mix64(m_pixelKey ^ (0xd1b54a32d192ed03ULL * (m_dimension + 1)));
   m_dimension += 1;
   const auto shuffleSeed = static_cast<std::uint32_t>(h);
   const auto seedX = static_cast<std::uint32_t>(h >> 32);

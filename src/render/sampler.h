@@ -19,6 +19,9 @@ namespace ct {
 /// 64-bit finaliser with full avalanche (splitmix64's mixing step).
 std::uint64_t mix64(std::uint64_t x);
 
+/// 32-bit finaliser with good avalanche.
+std::uint32_t mix32(std::uint32_t x);
+
 /// Hash of several values, order-sensitive.
 std::uint64_t hashValues(std::uint64_t a, std::uint64_t b, std::uint64_t c = 0, std::uint64_t d = 0);
 

@@ -148,16 +148,8 @@ Vec3 functionColor(int i) {
   return palette[static_cast<std::size_t>(i) % palette.size()];
 }
 
-/// "b" followed by i in Unicode subscript digits (DejaVu Sans has them).
-std::string functionName(int i) {
-  std::string digits = std::to_string(i);
-  std::string out = "b";
-  for (char d : digits) {
-    out += "\xE2\x82";
-    out += static_cast<char>(0x80 + (d - '0'));
-  }
-  return out;
-}
+/// "b_<i>": the label markup for a subscript (see PlotLabel).
+std::string functionName(int i) { return "b_{" + std::to_string(i) + "}"; }
 
 std::string tickText(double v) {
   if (std::abs(v) < 1e-12) v = 0.0;
@@ -348,7 +340,9 @@ BasisPlot makeBasisPlot(const BasisPlotOptions& o) {
     c.name = m.name;
     c.material = addMaterial(s, m);
     Affine a = toWorld;
-    a.offset.z = 0.05 * (idx + 1);  // later functions in front where tubes cross
+    // Later functions in front where tubes cross, stacked just touching so that the
+    // slanted key light casts no visible shadow of one tube onto another.
+    a.offset.z = 2.2 * funcR / h * (idx + 1);
     c.curve = functions[i]->transformed(a);
     c.radius.values = {funcR / h};
     s.curves.push_back(std::move(c));

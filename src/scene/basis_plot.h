@@ -51,7 +51,7 @@ struct PlotLabel {
   enum class AlignY { Top, Center, Bottom };
   double x = 0.0;  ///< pixels from the left edge
   double y = 0.0;  ///< pixels from the top edge
-  std::string text;  ///< UTF-8
+  std::string text;  ///< ASCII; "_x" / "_{xy}" mark a subscript (b_{0})
   Vec3 color{0.0};   ///< display (sRGB) colour in [0, 1]
   int size = 12;     ///< font size in pixels
   AlignX alignX = AlignX::Left;

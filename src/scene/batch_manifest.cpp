@@ -27,6 +27,7 @@ std::string manifestToJson(const BatchManifest& m) {
     j["kind"] = e.kind;
     j["status"] = e.status;
     j["outputs"] = std::move(outputs);
+    j["dependencies"] = e.dependencies;
     j["options"] = e.options;
     j["seconds"] = e.seconds;
     j["finished"] = e.finished;
@@ -53,7 +54,7 @@ BatchManifest parseManifest(const std::string& text, const std::string& path) {
   entries.requireArray();
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const ObjectReader er(entries.at(i),
-                          {"input", "kind", "status", "outputs", "options", "seconds", "finished", "error"},
+                          {"input", "kind", "status", "outputs", "dependencies", "options", "seconds", "finished", "error"},
                           "a manifest entry");
     ManifestEntry e;
     e.input = er.require("input").string();
@@ -69,6 +70,10 @@ BatchManifest parseManifest(const std::string& text, const std::string& path) {
         const ObjectReader orr(outs->at(k), {"file", "hash"}, "a manifest output");
         e.outputs.push_back({orr.require("file").string(), orr.string("hash", "")});
       }
+    }
+    if (auto deps = er.get("dependencies")) {
+      deps->requireArray();
+      for (std::size_t k = 0; k < deps->size(); ++k) e.dependencies.push_back(deps->at(k).string());
     }
     m.entries.push_back(std::move(e));
   }

@@ -8,6 +8,7 @@
 //     "options": "spp=4;res=32x24;formats=png",
 //     "entries": [ { "input": "scenes/a.json", "kind": "scene", "status": "rendered",
 //                    "outputs": [ {"file": "a.png", "hash": "fnv1a64:0123456789abcdef"} ],
+//                    "dependencies": ["scenes/a.json"],
 //                    "options": "spp=4;res=32x24;formats=png", "seconds": 0.42,
 //                    "finished": "2024-05-01T12:00:00Z", "error": "" } ] }
 
@@ -26,6 +27,7 @@ struct ManifestEntry {
   std::string kind;   ///< "scene" or "sheet"
   std::string status;  ///< "rendered", "up-to-date" (skipped by --resume) or "failed"
   std::vector<ManifestOutput> outputs;
+  std::vector<std::string> dependencies;  ///< files the outputs were made from (input, a sheet's base)
   std::string options;   ///< the options key the outputs were made with
   double seconds = 0.0;  ///< wall time of the render (of the original render when up to date)
   std::string finished;  ///< UTC time the outputs were finished, ISO 8601

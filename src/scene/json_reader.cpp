@@ -94,28 +94,24 @@ double Node::positive(double hi) const {
 
 std::int64_t Node::integer(std::int64_t lo, std::int64_t hi) const {
   if (!isNumber()) typeError("an integer");
-  std::int64_t v;
-  if (m_value->is_number_integer() && !m_value->is_number_unsigned()) {
-    v = m_value->get<std::int64_t>();
-  } else if (m_value->is_number_unsigned()) {
-    const auto u = m_value->get<std::uint64_t>();
-    if (u > static_cast<std::uint64_t>(hi))
-      fail("must be at most " + std::to_string(hi) + ", got " + std::to_string(u));
-    v = static_cast<std::int64_t>(u);
-  } else {
+  const std::string range = hi == INT64_MAX ? "must be at least " + std::to_string(lo)
+                                            : "must be between " + std::to_string(lo) + " and " +
+                                                  std::to_string(hi);
+  if (m_value->is_number_float()) {
     const double d = m_value->get<double>();
     if (!std::isfinite(d) || d != std::floor(d)) typeError("an integer");
     if (d < static_cast<double>(lo) || d > static_cast<double>(hi))
-      fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " +
-           shortNumber(d));
-    v = static_cast<std::int64_t>(d);
+      fail(range + ", got " + shortNumber(d));
+    return static_cast<std::int64_t>(d);
   }
-  if (v < lo || v > hi) {
-    if (v < lo && hi == INT64_MAX)
-      fail("must be at least " + std::to_string(lo) + ", got " + std::to_string(v));
-    fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " +
-         std::to_string(v));
+  if (m_value->is_number_unsigned()) {
+    const auto u = m_value->get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(hi) || static_cast<std::int64_t>(u) < lo)
+      fail(range + ", got " + std::to_string(u));
+    return static_cast<std::int64_t>(u);
   }
+  const auto v = m_value->get<std::int64_t>();
+  if (v < lo || v > hi) fail(range + ", got " + std::to_string(v));
   return v;
 }
 

@@ -264,9 +264,10 @@ MaterialDesc parseMaterial(const Node& n, const std::string& name) {
   m.name = name;
   m.type = static_cast<MaterialDesc::Type>(type);
   m.color = r.color("color", m.color);
-  m.roughness = r.number("roughness", m.roughness, 0.0, 1.0);
-  m.ior = r.number("ior", m.ior, 1.0, 4.0);
-  m.emission = r.number("emission", m.emission, 0.0);
+  if (m.type == MaterialDesc::Type::Conductor || m.type == MaterialDesc::Type::Plastic)
+    m.roughness = r.number("roughness", m.roughness, 0.0, 1.0);
+  if (m.type == MaterialDesc::Type::Plastic) m.ior = r.number("ior", m.ior, 1.0, 4.0);
+  if (m.type == MaterialDesc::Type::Emissive) m.emission = r.number("emission", m.emission, 0.0);
   return m;
 }
 

@@ -241,7 +241,9 @@ SheetDesc parseSheet(const std::string& text, const std::string& path, const She
     cell.column = p.column;
     cell.loc = c.loc();
     cell.caption = cr.string("caption", "");
-    cell.name = cr.string("name", "r" + std::to_string(p.row) + "c" + std::to_string(p.column));
+    std::string defaultName(1, 'r');  // built by append: GCC 12 warns falsely (-Wrestrict) on "r" + ...
+    defaultName.append(std::to_string(p.row)).append("c").append(std::to_string(p.column));
+    cell.name = cr.string("name", defaultName);
     if (!safeName(cell.name))
       (cr.has("name") ? cr.require("name") : c).fail("a cell name must be a plain file name (letters, digits, _ - .), got `" +
                                                      cell.name + "`");

@@ -7,7 +7,7 @@
 #include "curves/lagrange_curve.h"
 #include "curves/piecewise_bezier_curve.h"
 #include "curves/presets.h"
-#include "geometry/curve_checks.h"
+#include "geometry/flat_tessellation.h"
 #include "geometry/curve_lowering.h"
 #include "geometry/overlay_geometry.h"
 #include "geometry/radius_profile.h"
@@ -212,8 +212,10 @@ TEST(RibbonFrames, RotationMinimisingFrameDoesNotTwistOnAHelix) {
     const Vec3 r = f.normals[i];
     EXPECT_NEAR(glm::length(r), 1.0, 1e-12);
     EXPECT_NEAR(glm::dot(r, t), 0.0, 1e-12);
-    // Rotation of the frame about the tangent: (dr . (t x r)) / ds.
-    twist += glm::dot(f.normals[i + 1] - r, glm::cross(t, r));
+    // Rotation of the frame about the tangent, (dr . (t x r)) / ds, at the step's midpoint.
+    const Vec3 tm = glm::normalize(t + unitTangent(*helix, f.params[i + 1]));
+    const Vec3 rm = glm::normalize(r + f.normals[i + 1]);
+    twist += glm::dot(f.normals[i + 1] - r, glm::cross(tm, rm));
     length += glm::length(helix->position(f.params[i + 1]) - helix->position(f.params[i]));
   }
   const double tau = c / (1.0 + c * c);
@@ -234,35 +236,68 @@ TEST(RibbonFrames, UpVectorMakesAPlanarRibbonFaceIt) {
   for (const glm::vec4& v : b.normals) EXPECT_FLOAT_EQ(v.z, 1.0f);
 }
 
-TEST(FlatTessellation, RateKeepsChordsWithinAQuarterPixel) {
-  CurveDesc d = curveDesc(makeBezier({{-1, 0, 0}, {-0.3, 1.2, 0}, {0.3, 1.2, 0}, {1, 0, 0}}), 0.02, Shape::Flat);
-  const CurveBuffers b = lowerCurve(d, 0);
-  for (int height : {64, 512, 2048}) {
-    const CameraDesc cam = test::orthoCamera(3.0);
-    const int n = flatTessellationRate(b, cam, height);
-    const double pixel = 3.0 / height;
-    // Measure the chord deviation of n equal-u pieces densely.
-    double dev = 0.0;
+/// Largest distance between the drawn curve and n equal-u chords per segment.
+double measuredChordDeviation(const CurveBuffers& b, int n) {
+  double dev = 0.0;
+  for (std::size_t seg = 0; seg < b.segmentCount(); ++seg) {
     for (int k = 0; k < n; ++k) {
-      const Vec3 a = d.curve->position(static_cast<double>(k) / n);
-      const Vec3 c = d.curve->position(static_cast<double>(k + 1) / n);
+      const Vec3 a = evaluateSegment(b, seg, static_cast<double>(k) / n).p;
+      const Vec3 c = evaluateSegment(b, seg, static_cast<double>(k + 1) / n).p;
       for (int i = 1; i < 50; ++i) {
         const double s = i / 50.0;
-        const Vec3 p = d.curve->position((k + s) / n);
+        const Vec3 p = evaluateSegment(b, seg, (k + s) / n).p;
         dev = std::max(dev, glm::length(p - (a + s * (c - a))));
       }
     }
-    if (n < kMaxTessellationRate) EXPECT_LE(dev, 0.25 * pixel) << "height " << height << " rate " << n;
-    EXPECT_LE(dev, flatChordDeviation(b, n) + 1e-12);
   }
-  EXPECT_GT(flatTessellationRate(b, test::orthoCamera(3.0), 2048), 4);  // Embree's default is too coarse
+  return dev;
+}
+
+TEST(FlatTessellation, RateAndSplitsKeepChordsWithinAQuarterPixel) {
+  CurveDesc d = curveDesc(makeBezier({{-1, 0, 0}, {-0.3, 1.2, 0}, {0.3, 1.2, 0}, {1, 0, 0}}), 0.02, Shape::Flat);
+  const CurveBuffers original = lowerCurve(d, 0);
+  const CameraDesc cam = test::orthoCamera(3.0);
+  for (int height : {16, 64, 512, 2048, 8192}) {
+    CurveBuffers b = original;
+    const int n = prepareFlatCurve(b, cam, height);
+    EXPECT_GE(n, 1);
+    EXPECT_LE(n, kMaxTessellationRate);
+    const double dev = measuredChordDeviation(b, n);
+    EXPECT_LE(dev, 0.25 * 3.0 / height) << "height " << height << " rate " << n << " segments " << b.segmentCount();
+    EXPECT_LE(dev, flatChordDeviation(b, n) + 1e-12);
+    // Splitting does not change the drawn curve or its parameterisation.
+    EXPECT_LT(drawnDeviation(b, *d.curve), 1e-6);
+    EXPECT_DOUBLE_EQ(b.segmentRange.front().t0, 0.0);
+    EXPECT_DOUBLE_EQ(b.segmentRange.back().t1, 1.0);
+    if (height >= 2048) {
+      EXPECT_GT(b.segmentCount(), 1u) << "Embree's 16 quads cannot reach a quarter pixel";
+    }
+    if (height == 16) {
+      EXPECT_EQ(b.segmentCount(), 1u);
+    }
+  }
+  // Embree's default of 4 quads is far off at 2048 pixels: the check can fail.
+  EXPECT_GT(measuredChordDeviation(original, 4), 10.0 * 0.25 * 3.0 / 2048);
   // Straight curves need one quad; a perspective camera nearer the curve needs more.
   CurveDesc line = curveDesc(test::straightBezier(), 0.02, Shape::Flat);
-  EXPECT_EQ(flatTessellationRate(lowerCurve(line, 0), test::orthoCamera(3.0), 2048), 1);
+  EXPECT_EQ(flatTessellationRate(lowerCurve(line, 0), cam, 2048), 1);
   CameraDesc near, far;
-  near.eye = Vec3(0, 0, 2);
+  near.eye = Vec3(0, 0, 4);
   far.eye = Vec3(0, 0, 40);
-  EXPECT_GT(flatTessellationRate(b, near, 512), flatTessellationRate(b, far, 512));
+  EXPECT_GT(flatTessellationRate(original, near, 256), flatTessellationRate(original, far, 256));
+}
+
+TEST(FlatTessellation, BezierPieceIsTheSameCurve) {
+  const std::array<glm::dvec4, 4> bz{glm::dvec4(0, 0, 0, 0.1), glm::dvec4(1, 2, 0, 0.2), glm::dvec4(3, -1, 1, 0.3),
+                                     glm::dvec4(4, 0, 0, 0.1)};
+  auto eval = [](const std::array<glm::dvec4, 4>& b, double u) {
+    const double v = 1.0 - u;
+    return v * v * v * b[0] + 3 * v * v * u * b[1] + 3 * v * u * u * b[2] + u * u * u * b[3];
+  };
+  const auto piece = bezierPiece(bz, 0.3, 0.7);
+  for (double s : {0.0, 0.25, 0.5, 1.0}) {
+    EXPECT_LT(glm::length(eval(piece, s) - eval(bz, 0.3 + 0.4 * s)), 1e-14);
+  }
 }
 
 TEST(Overlay, PointsPolygonAndVelocityArrow) {
@@ -282,11 +317,11 @@ TEST(Overlay, PointsPolygonAndVelocityArrow) {
   ASSERT_EQ(og.chains.size(), 2u);  // the polygon and the arrow shaft
   EXPECT_EQ(og.chains[0].points, pts);
   EXPECT_DOUBLE_EQ(og.chains[0].radius, 0.04);
-  // s(1/2) of a cubic Bezier = 3/4 (b1 - b0) + 3/2 (b2 - b1) + 3/4 (b3 - b2) = (3, 0, 0);
+  // s(1/2) of a cubic Bezier = 3/4 (b1 - b0) + 3/2 (b2 - b1) + 3/4 (b3 - b2) = (4.5, 0, 0);
   // p(1/2) = (b0 + 3 b1 + 3 b2 + b3) / 8 = (2, 1.5, 0).
   ASSERT_EQ(og.cones.size(), 1u);
   EXPECT_LT(glm::length(og.chains[1].points[0] - Vec3(2, 1.5, 0)), 1e-12);
-  EXPECT_LT(glm::length(og.cones[0].tip - Vec3(2 + 0.5 * 3, 1.5, 0)), 1e-12);
+  EXPECT_LT(glm::length(og.cones[0].tip - Vec3(2 + 0.5 * 4.5, 1.5, 0)), 1e-12);
   EXPECT_DOUBLE_EQ(og.cones[0].param, 0.5);
   d.overlay.enabled = false;
   OverlayGeometry none;

@@ -3,8 +3,10 @@
 // caps, overlays, objects, warnings and thread-count independence.
 
 #include "curves/bspline_curve.h"
+#include "curves/catmull_rom.h"
 #include "curves/lagrange_curve.h"
 #include "curves/piecewise_bezier_curve.h"
+#include "geometry/curve_lowering.h"
 #include "geometry/embree_scene.h"
 #include "geometry_test_support.h"
 
@@ -83,6 +85,54 @@ void expectCurveParamMatches(CurveDesc c, const std::function<double(double)>& x
     EXPECT_NEAR(hit.curveParam, t, tolerance) << "x0 = " << x0;
     EXPECT_NEAR(hit.position.x, x0, 1e-5);
   }
+}
+
+TEST(EmbreeScene, EmbreeSurfaceIsTheDrawnSweepForEveryBasis) {
+  // The hit data is rebuilt from our own evaluation of the drawn segments; this only
+  // holds if Embree draws the very same curve: its hit point o + t d must lie on our
+  // swept surface (the rebuilt position) for every native basis.
+  std::vector<std::unique_ptr<Curve>> curves;
+  const std::vector<Vec3> pts{{-1, 0, 0}, {-0.5, 0.4, 0.1}, {0, -0.2, 0.3}, {0.5, 0.3, -0.1}, {1, 0, 0.2}};
+  curves.push_back(std::make_unique<BSplineCurve>(pts, 3, makeKnots(KnotKind::Uniform, pts.size(), 3)));
+  curves.push_back(makeCatmullRom(pts, 0.0));
+  curves.push_back(makeHermite(Vec3(-1, 0, 0), Vec3(1, 0.2, 0), Vec3(1, 1.5, 0), Vec3(2, -1, 0.5)));
+  curves.push_back(makeBezier(pts, 4));  // degree 4: converted
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const auto& c : curves) {
+    SCOPED_TRACE(std::string(c->kind()));
+    CurveDesc d = curveDesc(c->clone(), 0.04);
+    d.radius = {RadiusSpec::Kind::Taper, {0.03, 0.06}};
+    auto built = build(sceneWith(one(std::move(d))));
+    int hits = 0;
+    for (int i = 0; i < 400; ++i) {
+      const Interval dom = c->domain();
+      const Vec3f target(glm::vec3(c->position(dom.lo + dom.length() * (0.05 + 0.9 * u(rng)))));
+      const Vec3f from = target + 3.0f * glm::normalize(Vec3f(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5));
+      SurfaceHit hit;
+      const Ray r = ray(from, target - from);
+      if (!built.scene->intersect(r, hit) || hit.kind != SurfaceHit::Kind::Curve || hit.curveParam <= dom.lo ||
+          hit.curveParam >= dom.hi) {
+        continue;  // (caps are checked elsewhere)
+      }
+      ++hits;
+      const Vec3f x = r.origin + hit.distance * r.direction;
+      EXPECT_LT(glm::length(x - hit.position), 2e-5f) << "ray " << i;
+      // And the normal is perpendicular to the tube up to the taper's tilt.
+      EXPECT_LT(std::abs(glm::dot(hit.geometricNormal, hit.tangent)), 0.1f);
+      EXPECT_NEAR(glm::length(hit.geometricNormal), 1.0f, 1e-5f);
+    }
+    EXPECT_GT(hits, 300);
+  }
+}
+
+TEST(EmbreeScene, EmptySceneHitsNothing) {
+  auto built = build(sceneWith({}));
+  SurfaceHit hit;
+  EXPECT_FALSE(built.scene->intersect(ray({0, 0, 5}, {0, 0, -1}), hit));
+  EXPECT_FALSE(built.scene->occluded(ray({0, 0, 5}, {0, 0, -1})));
+  EXPECT_TRUE(built.scene->bounds().empty());
+  EXPECT_EQ(built.scene->stats().curveSegments, 0u);
 }
 
 TEST(EmbreeScene, CurveParamOfNativeBezierHits) {
@@ -175,11 +225,13 @@ double flatProfileError(int imageHeight) {
 }
 
 TEST(EmbreeScene, FlatCurveTessellationLeavesNoFacets) {
-  // 2048 pixels over a view height of 3: a quarter pixel is 3.7e-4.
+  // 2048 pixels over a view height of 3: a quarter pixel is 3.7e-4 (measured along
+  // the ray, which is steeper than the curve's normal near its ends: allow 2x).
   const double fine = flatProfileError(2048);
-  EXPECT_LT(fine, 3.7e-4);
+  EXPECT_LT(fine, 2.0 * 3.7e-4);
   // The measurement sees facets when there are few quads (Embree's default of 4
-  // deviates by up to 0.06 here): a coarse image gets a coarse rate.
+  // deviates by up to 0.06 here, its maximum of 16 by 3.5e-3): a coarse image gets
+  // a coarse rate.
   EXPECT_GT(flatProfileError(16), 5.0 * fine);
 }
 
@@ -256,11 +308,14 @@ TEST(EmbreeScene, PolylineShapeIsARoundLinearTubeWithCaps) {
   EXPECT_NEAR(hit.distance, 5.0 - std::sqrt(0.01 - 0.0025), 2e-5);
   EXPECT_NEAR(hit.across, 0.5, 1e-4);
   EXPECT_NEAR(hit.curveParam, 0.65, 1e-5);
-  // Both ends closed: the start by our sphere, the end by Embree's.
-  ASSERT_TRUE(built.scene->intersect(ray({-5.0f, 0.05f, 0.0f}, {1, 0, 0}), hit));
-  EXPECT_NEAR(hit.distance, 4.0 - std::sqrt(0.0075), 2e-5);
-  ASSERT_TRUE(built.scene->intersect(ray({5.0f, 0.05f, 0.0f}, {-1, 0, 0}), hit));
-  EXPECT_NEAR(hit.distance, 4.0 - std::sqrt(0.0075), 2e-5);
+  // Both ends are closed by Embree's spheres. (Rays exactly parallel to a linear
+  // segment's axis are missed by Embree's round linear intersector: aim obliquely.)
+  for (float end : {-1.0f, 1.0f}) {
+    const Vec3f dir = glm::normalize(Vec3f(-end, 0.0f, -1.0f));
+    ASSERT_TRUE(built.scene->intersect(ray(Vec3f(end, 0.0f, 0.0f) - 3.0f * dir, dir), hit));
+    EXPECT_NEAR(hit.distance, 3.0 - 0.1, 2e-5);
+    EXPECT_NEAR(glm::dot(hit.geometricNormal, -dir), 1.0f, 1e-4f);
+  }
 }
 
 TEST(EmbreeScene, OverlaySpheresSitOnTheControlPoints) {
@@ -381,12 +436,13 @@ SceneDesc strandScene() {
     std::vector<Vec3> pts{base};
     for (int k = 1; k < 7; ++k) pts.push_back(pts.back() + Vec3(0.1 * u(rng), 0.15, 0.1 * u(rng)));
     const auto shape = i % 3 == 0 ? Shape::Flat : (i % 3 == 1 ? Shape::Round : Shape::Ribbon);
+    std::string name = "strand";
+    name += std::to_string(i);
     if (i % 2 == 0) {
-      curves.push_back(curveDesc(makeBezier(pts, 3), 0.01, shape, "s" + std::to_string(i)));
+      curves.push_back(curveDesc(makeBezier(pts, 3), 0.01, shape, name));
     } else {
       auto knots = makeKnots(KnotKind::Uniform, pts.size(), 3);
-      curves.push_back(curveDesc(std::make_unique<BSplineCurve>(pts, 3, knots), 0.01, shape,
-                                 "b" + std::to_string(i)));
+      curves.push_back(curveDesc(std::make_unique<BSplineCurve>(pts, 3, knots), 0.01, shape, name));
     }
   }
   SceneDesc desc = sceneWith(std::move(curves));

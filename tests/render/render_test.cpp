@@ -131,19 +131,23 @@ TEST(RenderImage, FurnaceWhiteDiffuseUnderWhiteSkyIsOne) {
   // A thick bent tube in front of the sphere: light bounces between the two.
   addCurve(s, makeBezier({{-1.6, -1.4, 0.6}, {-1.6, 1.8, 0.6}, {1.6, 1.8, 0.6}, {1.6, -1.4, 0.6}}), 0.3);
   const RenderResult res = buildAndRender(s);
-  double sum = 0.0, maxDev = 0.0;
+  double sum = 0.0, maxZ = 0.0;
   int hits = 0;
   for (int y = 0; y < 32; ++y) {
     for (int x = 0; x < 32; ++x) {
       const PixelValue& p = res.film.at(x, y);
-      for (int k = 0; k < 3; ++k) maxDev = std::max(maxDev, std::abs(p.color[k] - 1.0));
+      // Within noise: the deviation measured in standard errors of the pixel mean
+      // (from the variance AOV); a leak or acne would be a bias of many of them.
+      for (int k = 0; k < 3; ++k) {
+        maxZ = std::max(maxZ, std::abs(p.color[k] - 1.0) / (std::sqrt(p.variance[k]) + 1e-4));
+      }
       sum += p.color.x;
       if (p.alpha > 0.99f) ++hits;
     }
   }
   EXPECT_GT(hits, 200);  // the objects really fill much of the frame
   EXPECT_NEAR(sum / (32 * 32), 1.0, 0.01);
-  EXPECT_LT(maxDev, 0.2);
+  EXPECT_LT(maxZ, 5.0);
 }
 
 TEST(RenderImage, AmbientOcclusionNextToASphereMatchesTheCapFormula) {
@@ -321,9 +325,11 @@ TEST(RenderOutput, ExrCarriesMetadataAndAovLayers) {
                          "t", "variance.R", "variance.G", "variance.B"}) {
     EXPECT_GE(back.channelIndex(ch), 0) << ch;
   }
-  // The depth of the tube's axis row: the camera is at z = 10, the tube front at z = 0.3.
+  // Pixel (8, 6) looks down at y = -1/6 (pixel size 1/3, centre row 6.5 of 12): the
+  // tube's surface there is at z = sqrt(r^2 - y^2) and the camera at z = 10.
   const int z = back.channelIndex("Z");
-  EXPECT_NEAR(back.at(8, 6, z), 10.0 - 0.3, 0.02);
+  const double y = -1.0 / 6.0;
+  EXPECT_NEAR(back.at(8, 6, z), 10.0 - std::sqrt(0.09 - y * y), 1e-3);
   EXPECT_EQ(back.at(8, 6, back.channelIndex("curve_id")), 0.0f);
   EXPECT_EQ(back.at(8, 0, back.channelIndex("curve_id")), -1.0f);
   const Image pngBack = readImage(png);

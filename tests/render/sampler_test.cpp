@@ -31,8 +31,9 @@ TEST(Sampler, DifferentPixelsSeedsAndSamplesDiffer) {
 }
 
 TEST(Sampler, SobolSecondDimensionMatchesTable) {
-  // The second Sobol dimension as tabulated in the literature: 0, 1/2, 3/4, 1/4, 3/8, 7/8, 5/8, 1/8.
-  const std::array<double, 8> expected{0.0, 0.5, 0.75, 0.25, 0.375, 0.875, 0.625, 0.125};
+  // The second Sobol dimension in natural (not Gray-code) order, from its direction numbers
+  // v1 = 0.1b, v2 = 0.11b, v3 = 0.101b worked by hand: index 5 = v1 ^ v3 = 0.001b = 1/8, etc.
+  const std::array<double, 8> expected{0.0, 0.5, 0.75, 0.25, 0.625, 0.125, 0.375, 0.875};
   for (std::uint32_t i = 0; i < 8; ++i) {
     EXPECT_DOUBLE_EQ(sobolDim1(i) * 0x1.0p-32, expected[i]) << i;
   }

@@ -83,7 +83,10 @@ TEST(JsonDocument, ManyValuesStayConsistent) {
     number += std::to_string(i);
     std::string str = "\"v";
     str += std::to_string(i);
-    expectAt(doc, text, element + "/0", number + ".5");
+    // The number starts one column after its '['.
+    const ct::SourceLoc n = doc.valueLoc(element + "/0");
+    EXPECT_EQ(n.line, lineColOf(text, number + ".5").first);
+    EXPECT_EQ(n.column, lineColOf(text, number + ".5").second + 1);
     const ct::SourceLoc s = doc.valueLoc(element + "/1");
     EXPECT_EQ(s.column, lineColOf(text, str + "\"").second);
   }

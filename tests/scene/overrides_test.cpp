@@ -41,7 +41,7 @@ TEST(SceneOverride, AppendsWithDashAndParsesObjects) {
 TEST(SceneOverride, ErrorsInOverriddenValuesSaySo) {
   const ct::SceneError e = ct::test::parseError(kScene, {{"/film/spp", "0"}});
   EXPECT_EQ(std::string(e.what()),
-            "s.json: /film/spp: must be between 1 and 65536, got 0 (value set by --set)");
+            "scene.json: /film/spp: must be between 1 and 65536, got 0 (value set by --set)");
   EXPECT_EQ(e.loc().line, 0);
   // A non-finite number is not JSON, so it arrives as a string and is rejected by type.
   EXPECT_NE(std::string(ct::test::parseError(kScene, {{"/film/spp", "1e999"}}).what())
