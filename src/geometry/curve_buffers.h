@@ -54,6 +54,7 @@ struct CurveBuffers {
   std::vector<ParamRange> segmentRange; ///< one per segment
   bool exact = true;        ///< false when the drawn curve only approximates the true one
   double maxError = 0.0;    ///< measured deviation of the approximation (world units)
+  double tolerance = 0.0;   ///< the deviation asked for (0 when exact by construction)
   double minRadius = 0.0;   ///< smallest and largest vertex radius
   double maxRadius = 0.0;
 

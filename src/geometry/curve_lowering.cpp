@@ -232,6 +232,7 @@ CurveBuffers lowerCurve(const CurveDesc& desc, std::uint32_t index) {
       raw = fromCubics(conv);
       out.exact = conv.exact;
       out.maxError = conv.maxError;
+      out.tolerance = conv.exact ? 0.0 : tol;
       break;
     }
     case Src::Polyline: {
@@ -240,6 +241,7 @@ CurveBuffers lowerCurve(const CurveDesc& desc, std::uint32_t index) {
       raw = fromPolyline(toPolyline(curve, tol));
       out.exact = false;
       out.maxError = tol;
+      out.tolerance = tol;
       break;
     }
   }

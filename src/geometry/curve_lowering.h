@@ -38,7 +38,9 @@ std::string curveLabel(const CurveDesc& desc, std::uint32_t index);
 /// vertex's parameter (for Bezier vertices u = 0, 1/3, 2/3, 1 of the segment), which is
 /// exact for a radius linear over the segment (linear precision of Bezier, uniform
 /// B-spline and Catmull-Rom bases) and otherwise a smooth approximation that matches at
-/// segment ends. Throws std::invalid_argument naming the curve on bad input.
+/// segment ends. Ribbon normals are the frame's normals at the same parameters, which
+/// the backend blends with the curve's basis: close to the frame in between, not on it.
+/// Throws std::invalid_argument naming the curve on bad input.
 CurveBuffers lowerCurve(const CurveDesc& desc, std::uint32_t index);
 
 }  // namespace ct

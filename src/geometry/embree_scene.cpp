@@ -163,6 +163,13 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
     const auto index = static_cast<std::uint32_t>(i);
     m_curves[i] = lowerCurve(desc.curves[i], index);
     warnings[i] = radiusCurvatureWarning(desc.curves[i], index);
+    const CurveBuffers& b = m_curves[i];
+    if (!warnings[i] && b.tolerance > 0.0 && b.maxError > 1.5 * b.tolerance) {
+      std::ostringstream msg;
+      msg << curveLabel(desc.curves[i], index) << ": the Bezier conversion stopped at a deviation of "
+          << b.maxError << ", above the tolerance " << b.tolerance << " (refinement limit reached)";
+      warnings[i] = msg.str();
+    }
     CurveInfo& info = m_curveInfo[i];
     info.material = desc.curves[i].material;
     if (m_curves[i].style == CurveStyle::Flat) {

@@ -25,7 +25,8 @@ RotationMinimisingFrame rotationMinimisingFrame(const Curve& c, int samples, con
 /// The ribbon normal at each parameter (clamped to the domain). up == 0: the
 /// rotation-minimising frame, interpolated between its samples; otherwise up made
 /// perpendicular to the local tangent (the ribbon faces `up`), falling back to the
-/// frame where the tangent is parallel to up.
+/// frame where the tangent is parallel to up. On a closed curve the frame need not
+/// close up (its holonomy), so a ribbon may show a twist seam at t = domain().lo.
 std::vector<Vec3> ribbonNormals(const Curve& c, const std::vector<double>& params, const Vec3& up);
 
 }  // namespace ct

@@ -6,3 +6,10 @@ ct_add_gtest(diff_cli_tests
     diff_cli_test.cpp
   LIBS ct_image nlohmann_json::nlohmann_json)
 add_dependencies(diff_cli_tests curvetrace)
+
+# curvetrace sample end to end (runs the built curvetrace executable).
+ct_add_gtest(cli_tests
+  SOURCES
+    sample_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(cli_tests curvetrace)
