@@ -33,10 +33,11 @@ bool isVarianceChannel(const std::string& name) {
   return name.rfind("variance.", 0) == 0 || name.find(".variance.") != std::string::npos;
 }
 
-/// Colour-like channels, where negative values are a bug: R, G, B, A, Y (any layer).
+/// Colour-like channels, where negative or infinite values are bugs: R, G, B, A of
+/// any layer ("albedo.R"), a plain luminance "Y" (not "N.Y"), and variance channels.
 bool isColorChannel(const std::string& name) {
   const std::string last = lastComponent(name);
-  return last == "R" || last == "G" || last == "B" || last == "A" || last == "Y";
+  return last == "R" || last == "G" || last == "B" || last == "A" || name == "Y" || isVarianceChannel(name);
 }
 
 /// Channel names of `img` selected by the entries (exact names or layer prefixes).
@@ -134,7 +135,7 @@ ValueHealth healthOf(const Image& img, const Image& other, bool isA, const std::
   for (const std::string& n : names) {
     idx.push_back(img.channelIndex(n));
     otherIdx.push_back(other.channelIndex(n));
-    colorLike.push_back(isColorChannel(n) || isVarianceChannel(n));
+    colorLike.push_back(isColorChannel(n));
   }
   for (int y = 0; y < img.height; ++y) {
     for (int x = 0; x < img.width; ++x) {
@@ -146,6 +147,8 @@ ValueHealth healthOf(const Image& img, const Image& other, bool isA, const std::
         if (std::isnan(v)) {
           ++h.nanCount;
           record(h.nanWhere, limit, x, y, names[c], va, vb);
+        } else if (std::isinf(v) && !colorLike[c]) {
+          ++h.infAovCount;  // e.g. the depth of a miss: legitimate, compared for equality
         } else if (std::isinf(v)) {
           ++h.infCount;
           record(h.infWhere, limit, x, y, names[c], va, vb);
@@ -369,6 +372,8 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
   // --- error statistics (idiff's definitions) --------------------------------------
   const std::size_t nv = plan.value.size();
   std::vector<int> va(nv), vb(nv), ia, ib;
+  std::vector<bool> colorValue(nv);
+  for (std::size_t c = 0; c < nv; ++c) colorValue[c] = isColorChannel(plan.value[c]);
   for (std::size_t c = 0; c < nv; ++c) {
     va[c] = a.channelIndex(plan.value[c]);
     vb[c] = b.channelIndex(plan.value[c]);
@@ -382,6 +387,7 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
   r.classMap.assign(npix, static_cast<std::uint8_t>(PixelClass::Excluded));
   r.comparedMap.assign(npix, 0);
   double sum = 0.0, sum2 = 0.0, peak = 1.0;
+  std::int64_t structuralPixels = 0;  // pixels failing through an ID or non-finite AOV change
   std::int64_t nvals = 0;
   std::vector<double> classSum(3, 0.0);
   std::vector<std::int64_t> classVals(3, 0);
@@ -395,13 +401,22 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
       r.classMap[i] = classes.empty() ? static_cast<std::uint8_t>(PixelClass::Excluded) : classes[i];
       const float fT = cls >= 0 ? failT[cls] : opt.failThreshold;
       const float wT = cls >= 0 ? warnT[cls] : opt.warnThreshold;
-      bool warned = false, failed = false, nonFinite = false;
+      bool warned = false, failed = false, nonFinite = false, structural = false;
       float pixMax = 0.0f;
       for (std::size_t c = 0; c < nv; ++c) {
         const float av = a.at(x, y, va[c]), bv = b.at(x, y, vb[c]);
         if (!std::isfinite(av) || !std::isfinite(bv)) {
-          nonFinite = true;  // reported by the health census, kept out of the sums
+          // Kept out of the sums. Equal non-finite values (Z = inf on a miss in both)
+          // match; a change in a colour channel is judged by the health census, a change
+          // in an AOV (depth hit -> miss) fails the pixel.
+          const bool same = av == bv || (std::isnan(av) && std::isnan(bv));
+          if (same) continue;
+          nonFinite = true;
           r.absDiff[i * nv + c] = std::numeric_limits<float>::quiet_NaN();
+          if (!colorValue[c]) {
+            warned = failed = structural = true;
+            ++r.nonFiniteChanges;
+          }
           continue;
         }
         peak = std::max({peak, static_cast<double>(std::abs(av)), static_cast<double>(std::abs(bv))});
@@ -438,8 +453,9 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
       }
       if (idChanged) {
         ++r.idMismatchPixels;
-        warned = failed = true;
+        warned = failed = structural = true;
       }
+      if (structural) ++structuralPixels;
       r.maxAbsMap[i] = nonFinite ? std::numeric_limits<float>::quiet_NaN() : pixMax;
       if (warned) ++r.warnPixels;
       if (failed) ++r.failPixels;
@@ -548,11 +564,11 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
         warns.push_back("noise-aware test is borderline: p = " + fmt(r.noise.combinedPValue) + " < 10 alpha");
       break;
   }
-  // ID changes count as failing pixels in the pixel metric; for the others they gate here.
-  if (metric != DiffMetric::Pixels && r.idMismatchPixels > 0 &&
-      static_cast<double>(r.idMismatchPixels) > allowedFail)
-    fails.push_back(std::to_string(r.idMismatchPixels) + " pixels with a different ID (" + joinNames(r.idChannels) +
-                    ")");
+  // ID and AOV-finiteness changes count as failing pixels in the pixel metric; for the
+  // others they gate here.
+  if (metric != DiffMetric::Pixels && structuralPixels > 0 && static_cast<double>(structuralPixels) > allowedFail)
+    fails.push_back(std::to_string(structuralPixels) + " pixels with a different ID (" + joinNames(r.idChannels) +
+                    ") or an AOV value finite in one image only");
   if (r.maxError > opt.hardFail)
     fails.push_back("max error " + fmt(r.maxError) + " > " + fmt(opt.hardFail) + " (--hardfail)");
   else if (r.maxError > opt.hardWarn)
@@ -562,11 +578,13 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
                     std::to_string(*opt.coverageFail) + " (--coverage-fail)");
   for (const auto* hp : {&r.healthA, &r.healthB}) {
     const char* which = hp == &r.healthA ? "A" : "B";
-    const std::int64_t nonFinite = hp->nanCount + hp->infCount;
-    if (nonFinite > 0) {
-      std::string msg = std::string("image ") + which + " has " + std::to_string(hp->nanCount) + " NaN and " +
-                        std::to_string(hp->infCount) + " Inf values at " +
-                        listPixels(hp->nanWhere.empty() ? hp->infWhere : hp->nanWhere, nonFinite);
+    if (hp->nanCount + hp->infCount > 0) {
+      std::string msg = std::string("image ") + which + " has";
+      if (hp->nanCount) msg.append(" ").append(std::to_string(hp->nanCount)).append(" NaN at ").append(
+          listPixels(hp->nanWhere, hp->nanCount));
+      if (hp->nanCount && hp->infCount) msg.append(" and");
+      if (hp->infCount) msg.append(" ").append(std::to_string(hp->infCount)).append(" Inf at ").append(
+          listPixels(hp->infWhere, hp->infCount));
       (opt.allowNonFinite ? warns : fails).push_back(msg + (opt.allowNonFinite ? " (allowed)" : ""));
     }
     if (hp->negativeCount > 0) {

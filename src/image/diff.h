@@ -88,9 +88,12 @@ struct PixelValue {
 };
 
 /// NaN / Inf / negative counts of one image (over compared pixels, all matched channels).
+/// NaN anywhere, and Inf or negative values in colour-like channels (R, G, B, A of any
+/// layer, Y, variance.*) are bugs; Inf in other AOVs (depth of a miss) is legitimate.
 struct ValueHealth {
   std::int64_t nanCount = 0;
-  std::int64_t infCount = 0;
+  std::int64_t infCount = 0;        ///< Inf in colour/variance channels (fails)
+  std::int64_t infAovCount = 0;     ///< Inf in other channels, e.g. Z of a miss (does not fail)
   std::int64_t negativeCount = 0;  ///< colour (R,G,B,A,Y) and variance channels only
   std::vector<PixelValue> nanWhere;
   std::vector<PixelValue> infWhere;
@@ -171,6 +174,7 @@ struct DiffResult {
   double failPercent = 0.0;
 
   std::int64_t idMismatchPixels = 0;
+  std::int64_t nonFiniteChanges = 0;  ///< AOV values finite in one image, not in the other (failing)
   std::vector<PixelValue> idMismatchWhere;
 
   ValueHealth healthA;

@@ -124,6 +124,7 @@ void writeHealth(JsonWriter& j, const std::string& key, const ValueHealth& h) {
   j.beginObject(key);
   j.value("nan", h.nanCount);
   j.value("inf", h.infCount);
+  j.value("infInAovs", h.infAovCount);
   j.value("negative", h.negativeCount);
   writePixels(j, "nanAt", h.nanWhere);
   writePixels(j, "infAt", h.infWhere);
@@ -193,12 +194,15 @@ std::string formatDiffReport(const DiffResult& r, const DiffOptions& o, const Di
     const char* which = hp == &r.healthA ? "A" : "B";
     if (hp->nanCount || hp->infCount || hp->negativeCount) {
       s << "  image " << which << ": " << hp->nanCount << " NaN, " << hp->infCount << " Inf, " << hp->negativeCount
-        << " negative values\n";
+        << " negative values";
+      if (hp->infAovCount) s << " (and " << hp->infAovCount << " Inf in AOVs, allowed)";
+      s << "\n";
       listLines(s, "NaN at", hp->nanWhere);
       listLines(s, "Inf at", hp->infWhere);
       listLines(s, "negative at", hp->negativeWhere);
     }
   }
+  if (r.nonFiniteChanges) s << "  AOV values finite in one image only: " << r.nonFiniteChanges << "\n";
   if (!r.idChannels.empty()) {
     s << "  ID changes: " << r.idMismatchPixels << " pixels\n";
     listLines(s, "at", r.idMismatchWhere);
@@ -280,6 +284,7 @@ std::string diffJson(const DiffResult& r, const DiffOptions& o, const DiffInputs
   j.value("failPixels", r.failPixels);
   j.value("failPercent", r.failPercent);
   j.value("idMismatchPixels", r.idMismatchPixels);
+  j.value("nonFiniteChanges", r.nonFiniteChanges);
   writePixels(j, "idMismatchAt", r.idMismatchWhere);
   writeHealth(j, "healthA", r.healthA);
   writeHealth(j, "healthB", r.healthB);

@@ -67,3 +67,13 @@ double normalizeInRange(double value, double lo, double hi) {
 }
 
 }  // namespace ct
+
+namespace ct {
+
+double curvatureColorParam(double kappa, const CurveRanges& r) {
+  const double eps = std::max(r.curvatureMax * 1e-2, 1e-300);
+  const auto g = [eps](double k) { return std::log(std::max(k, 0.0) + eps); };
+  return normalizeInRange(g(kappa), g(r.curvatureMin), g(r.curvatureMax));
+}
+
+}  // namespace ct

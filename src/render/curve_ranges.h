@@ -24,4 +24,11 @@ std::vector<CurveRanges> computeCurveRanges(const SceneDesc& desc, int samples =
 /// (value - lo) / (hi - lo) clamped to [0, 1]; 0.5 when the range is (nearly) empty.
 double normalizeInRange(double value, double lo, double hi);
 
+/// Colour-map parameter of a curvature on its curve: g(kappa) = log(kappa + kappaMax / 100)
+/// normalised over [g(kappaMin), g(kappaMax)]. Curvature often spans orders of magnitude
+/// along one curve (sharp peaks), so a linear map would paint almost everything with the
+/// lowest colour; the logarithm shows relative changes, e.g. a jump at a C1 joint, equally
+/// well at low and high curvature.
+double curvatureColorParam(double kappa, const CurveRanges& ranges);
+
 }  // namespace ct

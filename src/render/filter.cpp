@@ -28,7 +28,6 @@ PixelFilter2D::PixelFilter2D(PixelFilter type, double radius)
       w[i] = evaluate1D(x);
       sum += w[i];
     }
-    m_meanValue = static_cast<float>(sum / kTableSize);
     m_cdf.assign(kTableSize + 1, 0.0f);
     double run = 0.0;
     for (int i = 0; i < kTableSize; ++i) {
@@ -75,20 +74,18 @@ glm::vec2 PixelFilter2D::sample(glm::vec2 u, float& weight) const {
     return {u.x - 0.5f, u.y - 0.5f};
   }
   // Per axis: find the bin whose cdf interval holds u, place x linearly inside it.
-  const auto sampleAxis = [this](float ui, float& pdf) {
+  const auto sampleAxis = [this](float ui) {
     int i = m_guide[std::min(static_cast<int>(ui * kGuideSize), kGuideSize - 1)];
     while (i < kTableSize - 1 && m_cdf[i + 1] <= ui) ++i;
     const float lo = m_cdf[i], width = m_cdf[i + 1] - lo;
     const float frac = width > 0.0f ? std::clamp((ui - lo) / width, 0.0f, 1.0f) : 0.5f;
-    pdf = width * kTableSize / (2.0f * m_radius);  // density in pixel units
     return ((static_cast<float>(i) + frac) / kTableSize * 2.0f - 1.0f) * m_radius;
   };
-  float pdfX = 0.0f, pdfY = 0.0f;
-  const float x = sampleAxis(u.x, pdfX);
-  const float y = sampleAxis(u.y, pdfY);
-  // f / pdf divided by the filter's integral (2 radius mean) per axis, so the weight is ~1.
-  const float norm = 2.0f * m_radius * m_meanValue;
-  weight = pdfX > 0.0f && pdfY > 0.0f ? evaluate1D(x) * evaluate1D(y) / (pdfX * pdfY * norm * norm) : 0.0f;
+  const float x = sampleAxis(u.x);
+  const float y = sampleAxis(u.y);
+  // The filter used is the tabulated one, so the sample density is exactly
+  // proportional to it and every sample has weight 1.
+  weight = 1.0f;
   return {x, y};
 }
 

@@ -25,10 +25,10 @@ class PixelFilter2D {
   float evaluate1D(float x) const;
   float evaluate(glm::vec2 offset) const { return evaluate1D(offset.x) * evaluate1D(offset.y); }
 
-  /// Offset from the pixel centre distributed approximately like the filter (per axis,
-  /// piecewise constant over 2048 bins, found through a guide table); weight = f / pdf
-  /// up to a constant, close to 1 (exactly 1 for the box). Pixels average
-  /// sum(weight * L) / sum(weight).
+  /// Offset from the pixel centre distributed like the filter. The filter is applied in
+  /// its tabulated form (per axis piecewise constant over 2048 bins, which no image can
+  /// tell from the exact curve), whose samples all have weight 1: a pixel is the plain
+  /// mean of its samples. Kept as an out-parameter for filters that would need weights.
   glm::vec2 sample(glm::vec2 u, float& weight) const;
 
   float radius() const { return m_radius; }
@@ -39,7 +39,6 @@ class PixelFilter2D {
   float m_radius;
   std::vector<float> m_cdf;  ///< cumulative integral of the tabulated 1D filter, 0 .. 1
   std::vector<int> m_guide;  ///< m_guide[j]: the bin holding the level j / (size - 1)
-  float m_meanValue = 1.0f;  ///< integral of f over [-radius, radius] divided by 2 radius
 };
 
 }  // namespace ct

@@ -159,7 +159,7 @@ class DebugIntegrator final : public Integrator {
       }
       case IntegratorDesc::Debug::Curvature: {
         const CurveRanges& rg = m_ranges[hit.curveIndex];
-        return viridis(static_cast<float>(normalizeInRange(curvature(*cd.curve, t), rg.curvatureMin, rg.curvatureMax)));
+        return viridis(static_cast<float>(curvatureColorParam(curvature(*cd.curve, t), rg)));
       }
       case IntegratorDesc::Debug::Normal:
         break;

@@ -14,7 +14,8 @@
 //          per sample from the first hit; 1 if it escapes, 0 if it is blocked.
 // - debug: flat colours from the first hit: normal (n/2 + 1/2), curve_id
 //          (hash colours), t, speed |s(t)| and curvature (viridis-like map,
-//          normalised per curve over its own range, t over its domain).
+//          normalised per curve over its own range, t over its domain,
+//          curvature on a logarithmic scale: curvatureColorParam).
 // Rays that leave the scene see the sky/environment/sun-disk lights, or for
 // camera rays when there is no such light the background colour. The
 // background colour does not light the scene. With a transparent film,

@@ -38,25 +38,35 @@ std::uint32_t reverseBits32(std::uint32_t v) {
   return (v >> 16) | (v << 16);
 }
 
-std::uint32_t owenScramble(std::uint32_t v, std::uint32_t seed) {
-  // In bit-reversed order the most significant digit becomes bit 0. Adding a
-  // value and xoring with v times an even constant only ever lets lower bits
-  // influence higher ones, i.e. (after reversing back) each digit is permuted
-  // depending only on the digits above it: a nested uniform scramble.
-  v = reverseBits32(v);
+namespace {
+
+/// The scramble in bit-reversed space: adding a value and xoring with v times an
+/// even constant only ever lets lower bits influence higher ones.
+std::uint32_t reversedScramble(std::uint32_t v, std::uint32_t seed) {
   v += seed;
   v ^= v * 0x6c50b47cu;
   v ^= v * 0xb82f1e52u;
   v ^= v * 0xc7afe638u;
   v ^= v * 0x8d22f6e6u;
-  return reverseBits32(v);
+  return v;
+}
+
+}  // namespace
+
+std::uint32_t owenScramble(std::uint32_t v, std::uint32_t seed) {
+  // In bit-reversed order the most significant digit becomes bit 0, so after
+  // reversing back each digit is permuted depending only on the digits above
+  // it: a nested uniform scramble.
+  return reverseBits32(reversedScramble(reverseBits32(v), seed));
 }
 
 namespace {
 
-/// XOR of the direction numbers selected by one byte of the index, for each of the four bytes.
+/// XOR of the direction numbers selected by one byte of the index, for each of the
+/// four bytes; `reversed` holds the same values bit-reversed.
 struct SobolDim1Tables {
   std::uint32_t table[4][256];
+  std::uint32_t reversed[4][256];
   SobolDim1Tables() {
     // Direction numbers of the second Sobol dimension: v_0 = 2^31, v_{k+1} = v_k ^ (v_k >> 1).
     std::uint32_t v[32];
@@ -69,12 +79,18 @@ struct SobolDim1Tables {
           if (byte & (1u << bit)) r ^= v[8 * b + bit];
         }
         table[b][byte] = r;
+        reversed[b][byte] = reverseBits32(r);
       }
     }
   }
 };
 
 const SobolDim1Tables kSobolDim1;
+
+std::uint32_t sobolDim1Reversed(std::uint32_t index) {
+  return kSobolDim1.reversed[0][index & 0xffu] ^ kSobolDim1.reversed[1][(index >> 8) & 0xffu] ^
+         kSobolDim1.reversed[2][(index >> 16) & 0xffu] ^ kSobolDim1.reversed[3][index >> 24];
+}
 
 }  // namespace
 
@@ -101,8 +117,10 @@ glm::vec2 PixelSampler::next2D() {
   // above j, so each aligned block of 2^k indices maps onto an aligned block:
   // the first 2^k samples of a pixel stay a scrambled (0,2)-net.
   const std::uint32_t index = owenScramble(m_index, shuffleSeed);
-  const std::uint32_t sx = owenScramble(reverseBits32(index), seedX);
-  const std::uint32_t sy = owenScramble(sobolDim1(index), seedY);
+  // owenScramble(reverseBits32(index)) and owenScramble(sobolDim1(index)) with the
+  // reversals that cancel left out.
+  const std::uint32_t sx = reverseBits32(reversedScramble(index, seedX));
+  const std::uint32_t sy = reverseBits32(reversedScramble(sobolDim1Reversed(index), seedY));
   return {toUnitFloat(sx), toUnitFloat(sy)};
 }
 
@@ -112,7 +130,7 @@ float PixelSampler::next1D() {
   const auto shuffleSeed = static_cast<std::uint32_t>(h);
   const auto seedX = static_cast<std::uint32_t>(h >> 32);
   const std::uint32_t index = owenScramble(m_index, shuffleSeed);
-  return toUnitFloat(owenScramble(reverseBits32(index), seedX));
+  return toUnitFloat(reverseBits32(reversedScramble(index, seedX)));
 }
 
 }  // namespace ct

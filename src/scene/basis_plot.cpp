@@ -237,7 +237,7 @@ BasisPlot makeBasisPlot(const BasisPlotOptions& o) {
   }
 
   const double w = o.width, h = o.height;
-  const double fs = std::clamp(std::round(h / 22.0), 9.0, 22.0);
+  const double fs = std::clamp(std::round(h / 16.0), 11.0, 24.0);  // font size, pixels
   const double left = 3.6 * fs, right = 1.2 * fs;
   const double top = (o.title ? 1.7 * fs : 0.0) + 1.5 * fs, bottom = 2.0 * fs;
   const double pw = std::max(8.0, w - left - right), ph = std::max(8.0, h - top - bottom);
@@ -308,7 +308,7 @@ BasisPlot makeBasisPlot(const BasisPlotOptions& o) {
     if (k > 0) b.line(px, y0, px, y1, -0.3, gridR, gridMat);
     b.line(px, y0, px, y0 + tick, -0.2, axisR, axisMat);
     label(px, y0 + tick + 0.2 * fs, tickText(t), PlotLabel::AlignX::Center, PlotLabel::AlignY::Top, textColor,
-          0.85 * fs);
+          0.9 * fs);
   }
   const int vTicks = static_cast<int>(std::lround((plot.valueMax - plot.valueMin) / step));
   for (int k = 0; k <= vTicks; ++k) {
@@ -317,7 +317,7 @@ BasisPlot makeBasisPlot(const BasisPlotOptions& o) {
     if (k > 0) b.line(x0, py, x1, py, zero ? -0.2 : -0.3, zero ? axisR : gridR, zero ? axisMat : gridMat);
     b.line(x0 - tick, py, x0, py, -0.2, axisR, axisMat);
     label(x0 - tick - 0.25 * fs, py, tickText(v), PlotLabel::AlignX::Right, PlotLabel::AlignY::Center, textColor,
-          0.85 * fs);
+          0.9 * fs);
   }
   b.line(x0, y0, x1, y0, -0.2, axisR, axisMat);  // frame: bottom and left axes
   b.line(x0, y0, x0, y1, -0.2, axisR, axisMat);

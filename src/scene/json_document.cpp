@@ -1,5 +1,6 @@
 #include "scene/json_document.h"
 
+#include <algorithm>
 #include <cstring>
 #include <iterator>
 #include <limits>
@@ -99,13 +100,11 @@ class LocatingSax {
 
   bool key(std::string& k) {
     Frame& top = m_stack.back();
-    const std::size_t start = stringStart();
-    const std::string pointer = top.pointer + "/" + escapeToken(k);
+    top.keyOffset = static_cast<std::uint32_t>(stringStart());
     if (top.container->contains(k)) {
-      m_doc.m_keyOffsets[pointer] = static_cast<std::uint32_t>(start);
-      m_doc.fail(pointer, "duplicate key `" + k + "`", true);
+      const std::string pointer = currentPointer() + "/" + escapeToken(k);
+      throw SceneError(m_doc.locFromOffset(pointer, top.keyOffset), "duplicate key `" + k + "`");
     }
-    m_doc.m_keyOffsets[pointer] = static_cast<std::uint32_t>(start);
     top.key = std::move(k);
     return true;
   }
@@ -115,7 +114,7 @@ class LocatingSax {
     std::size_t offset = position > 0 ? position - 1 : 0;
     if (ex.id == 406) offset = numberStart();  // number overflow: point at the number
     offset = std::min(offset, m_doc.m_text.size());
-    const SourceLoc loc = m_doc.locFromOffset("", offset);
+    const SourceLoc loc = m_doc.locFromOffset("", static_cast<std::uint32_t>(offset));
     std::string message = plainMessage(ex.what());
     if (ex.id == 406) message += " (numbers must be finite doubles)";
     throw SceneError(loc, message);
@@ -124,9 +123,9 @@ class LocatingSax {
  private:
   struct Frame {
     Json* container;
-    std::string pointer;
+    Document::LocNode* loc;
     std::string key;
-    std::size_t index = 0;
+    std::uint32_t keyOffset = Document::LocNode::kUnknown;
   };
 
   std::size_t readPos() const { return static_cast<std::size_t>(*m_cursor - m_doc.m_text.data()); }
@@ -158,26 +157,40 @@ class LocatingSax {
     return p;
   }
 
-  Json* insert(Json value, std::size_t start) {
-    std::string pointer;
-    Json* slot;
+  /// The JSON pointer of the innermost open container (only needed for messages).
+  std::string currentPointer() const {
+    std::string p;
+    for (std::size_t i = 1; i < m_stack.size(); ++i) {
+      const Frame& parent = m_stack[i - 1];
+      p += '/';
+      p += parent.container->is_object() ? escapeToken(parent.key)
+                                         : std::to_string(parent.container->size() - 1);
+    }
+    return p;
+  }
+
+  /// Inserts value into the innermost container (or as the root); returns the slots.
+  std::pair<Json*, Document::LocNode*> insert(Json value, std::size_t start) {
+    Document::LocNode loc;
+    loc.value = static_cast<std::uint32_t>(start);
     if (m_stack.empty()) {
       m_doc.m_root = std::move(value);
-      slot = &m_doc.m_root;
-    } else {
-      Frame& top = m_stack.back();
-      if (top.container->is_object()) {
-        pointer = top.pointer + "/" + escapeToken(top.key);
-        slot = &((*top.container)[top.key] = std::move(value));
-      } else {
-        pointer = top.pointer + "/" + std::to_string(top.index++);
-        top.container->push_back(std::move(value));
-        slot = &top.container->back();
-      }
+      m_doc.m_rootLoc = std::move(loc);
+      return {&m_doc.m_root, &m_doc.m_rootLoc};
     }
-    m_doc.m_valueOffsets[pointer] = static_cast<std::uint32_t>(start);
-    m_lastPointer = std::move(pointer);
-    return slot;
+    Frame& top = m_stack.back();
+    Json* slot;
+    if (top.container->is_object()) {
+      loc.key = top.keyOffset;
+      slot = &((*top.container)[top.key] = std::move(value));
+    } else {
+      top.container->push_back(std::move(value));
+      slot = &top.container->back();
+    }
+    // Containers only grow at the innermost open level, so the pointers on
+    // the stack (to enclosing values) stay valid.
+    top.loc->children.push_back(std::move(loc));
+    return {slot, &top.loc->children.back()};
   }
 
   bool add(Json value, std::size_t start) {
@@ -186,8 +199,8 @@ class LocatingSax {
   }
 
   bool open(Json empty) {
-    Json* slot = insert(std::move(empty), readPos() - 1);
-    m_stack.push_back(Frame{slot, m_lastPointer, {}, 0});
+    auto [slot, loc] = insert(std::move(empty), readPos() - 1);
+    m_stack.push_back(Frame{slot, loc, {}, Document::LocNode::kUnknown});
     return true;
   }
 
@@ -199,7 +212,6 @@ class LocatingSax {
   Document& m_doc;
   const char* const* m_cursor;
   std::vector<Frame> m_stack;
-  std::string m_lastPointer;
 };
 
 Document::Document(std::string text, std::string file)
@@ -218,9 +230,10 @@ Document::Document(std::string text, std::string file)
                                     &sax, nlohmann::json::input_format_t::json, true, true);
 }
 
-SourceLoc Document::locFromOffset(const std::string& pointer, std::size_t offset) const {
+SourceLoc Document::locFromOffset(const std::string& pointer, std::uint32_t offset) const {
   SourceLoc loc{m_file, pointer, 0, 0};
-  auto it = std::upper_bound(m_lineStarts.begin(), m_lineStarts.end(), offset);
+  if (offset == LocNode::kUnknown) return loc;
+  auto it = std::upper_bound(m_lineStarts.begin(), m_lineStarts.end(), std::size_t{offset});
   const std::size_t lineIndex = static_cast<std::size_t>(it - m_lineStarts.begin()) - 1;
   loc.line = static_cast<int>(lineIndex + 1);
   // Columns count characters, not bytes: skip UTF-8 continuation bytes.
@@ -231,16 +244,62 @@ SourceLoc Document::locFromOffset(const std::string& pointer, std::size_t offset
   return loc;
 }
 
+namespace {
+
+std::vector<std::string> splitPointer(const std::string& pointer);
+
+/// Parses an array index token (digits, no leading zeros); false otherwise.
+bool arrayIndex(const std::string& tok, std::size_t& index) {
+  if (tok.empty() || tok.size() > 9 || tok.find_first_not_of("0123456789") != std::string::npos ||
+      (tok.size() > 1 && tok[0] == '0'))
+    return false;
+  index = std::stoul(tok);
+  return true;
+}
+
+/// Position of key among an object's members (they are stored in order).
+std::size_t memberIndex(const Json& object, const std::string& key) {
+  std::size_t i = 0;
+  for (const auto& item : object.items()) {
+    if (item.key() == key) return i;
+    ++i;
+  }
+  return SIZE_MAX;
+}
+
+}  // namespace
+
+const Document::LocNode* Document::findLoc(const std::string& pointer) const {
+  const Json* j = &m_root;
+  const LocNode* n = &m_rootLoc;
+  if (pointer.empty()) return n;
+  for (const std::string& tok : splitPointer(pointer)) {
+    std::size_t index = SIZE_MAX;
+    if (j->is_object()) {
+      index = memberIndex(*j, tok);
+      if (index == SIZE_MAX) return nullptr;
+      j = &(*j)[tok];
+    } else if (j->is_array()) {
+      if (!arrayIndex(tok, index) || index >= j->size()) return nullptr;
+      j = &(*j)[index];
+    } else {
+      return nullptr;
+    }
+    if (index >= n->children.size()) return nullptr;
+    n = &n->children[index];
+  }
+  return n;
+}
+
 SourceLoc Document::valueLoc(const std::string& pointer) const {
-  auto it = m_valueOffsets.find(pointer);
-  if (it == m_valueOffsets.end()) return SourceLoc{m_file, pointer, 0, 0};
-  return locFromOffset(pointer, it->second);
+  const LocNode* n = findLoc(pointer);
+  return locFromOffset(pointer, n ? n->value : LocNode::kUnknown);
 }
 
 SourceLoc Document::keyLoc(const std::string& pointer) const {
-  auto it = m_keyOffsets.find(pointer);
-  if (it == m_keyOffsets.end()) return valueLoc(pointer);
-  return locFromOffset(pointer, it->second);
+  const LocNode* n = findLoc(pointer);
+  if (!n) return SourceLoc{m_file, pointer, 0, 0};
+  return locFromOffset(pointer, n->key != LocNode::kUnknown ? n->key : n->value);
 }
 
 bool Document::fromOverride(const std::string& pointer) const {
@@ -300,28 +359,35 @@ void Document::applyOverride(const SceneOverride& o) {
   Json value = Json::parse(o.value, nullptr, false, true);
   if (value.is_discarded()) value = o.value;  // not JSON: take the text as a string
 
+  // Walk the value and its location node side by side, creating what is missing.
   Json* cur = &m_root;
+  LocNode* loc = &m_rootLoc;
   std::string curPointer;
-  const std::vector<std::string> tokens = o.pointer.empty() ? std::vector<std::string>{}
-                                                            : splitPointer(o.pointer);
+  const std::vector<std::string> tokens =
+      o.pointer.empty() ? std::vector<std::string>{} : splitPointer(o.pointer);
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& tok = tokens[i];
     const bool last = i + 1 == tokens.size();
-    if (cur->is_null()) *cur = Json::object();
+    if (cur->is_null()) {
+      *cur = Json::object();
+      loc->children.clear();
+    }
+    std::size_t index = SIZE_MAX;
     if (cur->is_object()) {
       curPointer += '/';
       curPointer += escapeToken(tok);
-      if (!last && !cur->contains(tok)) (*cur)[tok] = Json::object();
+      index = memberIndex(*cur, tok);
+      if (index == SIZE_MAX) {
+        (*cur)[tok] = last ? Json() : Json::object();  // new members go last, as in the tree
+        index = cur->size() - 1;
+      }
       cur = &(*cur)[tok];
     } else if (cur->is_array()) {
-      std::size_t index = cur->size();
+      index = cur->size();
       if (tok != "-") {
-        const bool digits = !tok.empty() && tok.find_first_not_of("0123456789") == std::string::npos &&
-                            (tok.size() == 1 || tok[0] != '0') && tok.size() < 10;
-        if (!digits)
+        if (!arrayIndex(tok, index))
           throw SceneError(where, "--set: `" + tok + "` is not an array index (of " + curPointer +
                                       ")");
-        index = std::stoul(tok);
         if (index > cur->size())
           throw SceneError(where, "--set: array index " + tok + " is out of range (" +
                                       curPointer + " has " + std::to_string(cur->size()) +
@@ -336,20 +402,13 @@ void Document::applyOverride(const SceneOverride& o) {
                                   (curPointer.empty() ? "the document" : curPointer) + ", which is " +
                                   typeName(*cur));
     }
+    while (loc->children.size() <= index) loc->children.emplace_back();
+    loc = &loc->children[index];
   }
   *cur = std::move(value);
-
-  // Locations inside the replaced value no longer describe it.
-  const std::string prefix = curPointer + "/";
-  for (auto* map : {&m_valueOffsets, &m_keyOffsets}) {
-    for (auto it = map->begin(); it != map->end();) {
-      if (it->first.compare(0, prefix.size(), prefix) == 0 ||
-          (it->first == curPointer && map == &m_valueOffsets))
-        it = map->erase(it);
-      else
-        ++it;
-    }
-  }
+  // The new value has no place in the file; its key (if it had one) keeps its location.
+  loc->value = LocNode::kUnknown;
+  loc->children.clear();
   m_overridden.insert(curPointer);
 }
 

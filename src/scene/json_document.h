@@ -10,7 +10,7 @@
 
 #include <cstdint>
 #include <string>
-#include <unordered_map>
+#include <vector>
 #include <unordered_set>
 
 namespace ct::json {
@@ -46,16 +46,27 @@ class Document {
   [[noreturn]] void fail(const std::string& pointer, const std::string& message,
                          bool atKey = false) const;
 
+  /// Where one value (and its key, in an object) starts; children mirror the
+  /// JSON value's elements or members in order. A tree rather than a map keyed
+  /// by pointer strings: no string per value, which matters for 10^5 values.
+  struct LocNode {
+    static constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
+    std::uint32_t value = kUnknown;
+    std::uint32_t key = kUnknown;
+    std::vector<LocNode> children;
+  };
+
  private:
   friend class LocatingSax;
-  SourceLoc locFromOffset(const std::string& pointer, std::size_t offset) const;
+  SourceLoc locFromOffset(const std::string& pointer, std::uint32_t offset) const;
+  /// The location node at pointer, or nullptr when the pointer does not resolve.
+  const LocNode* findLoc(const std::string& pointer) const;
 
   std::string m_file;
   std::string m_text;
   std::vector<std::size_t> m_lineStarts;
   Json m_root;
-  std::unordered_map<std::string, std::uint32_t> m_valueOffsets;
-  std::unordered_map<std::string, std::uint32_t> m_keyOffsets;
+  LocNode m_rootLoc;
   std::unordered_set<std::string> m_overridden;
 };
 

@@ -40,11 +40,18 @@ constexpr std::uintmax_t kMaxFileBytes = 512u * 1024u * 1024u;
 }
 
 SceneDesc parseJsonScene(const Json& root, const std::string& path, const std::vector<SceneOverride>& overrides) {
+  SceneDesc scene;
   try {
-    return parseScene(root.dump(2), path, overrides);
+    scene = parseScene(root.dump(2), path, overrides);
   } catch (const SceneError& e) {
     rethrowWithoutLines(e);
   }
+  // Lines of the re-serialised text would mislead later messages (geometry warnings).
+  auto scrub = [](SourceLoc& loc) { loc.line = loc.column = 0; };
+  for (CurveDesc& c : scene.curves) scrub(c.loc);
+  for (ObjectDesc& o : scene.objects) scrub(o.loc);
+  for (LightDesc& l : scene.lights) scrub(l.loc);
+  return scene;
 }
 
 /// `rows` / `columns`: an array of header strings or a count.

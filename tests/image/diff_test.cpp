@@ -367,3 +367,29 @@ TEST(Diff, CoverageClassesFromIdChannel) {
   EXPECT_EQ(r.classMap[5 * 12 + 5], 2);   // inside curve 0
   EXPECT_EQ(r.classMap[5 * 12 + 10], 2);  // inside curve 1
 }
+
+TEST(Diff, InfiniteDepthOfMissesMatchesButAChangeFails) {
+  // Z = inf where the ray missed (the renderer's convention) is legitimate in both
+  // images; depth going from finite to inf (a hit became a miss) fails the pixel.
+  ct::Image a = makeImage(6, 6, {"R", "G", "B", "Z", "N.Y"}, 0.5f);
+  for (int y = 0; y < 6; ++y) {
+    a.at(0, y, 3) = INFINITY;
+    a.at(1, y, 4) = -1.0f;  // a downward normal is not a negative colour
+  }
+  ct::Image b = a;
+  ct::DiffOptions o = noFlip();
+  ct::DiffResult r = ct::diffImages(a, b, o);
+  EXPECT_EQ(r.healthA.infCount, 0);
+  EXPECT_EQ(r.healthA.infAovCount, 6);
+  EXPECT_EQ(r.healthA.negativeCount, 0);
+  EXPECT_EQ(r.verdict, ct::Verdict::Pass);
+  EXPECT_FALSE(std::isnan(r.maxAbsMap[0]));
+  b.at(3, 2, 3) = INFINITY;
+  r = ct::diffImages(a, b, o);
+  EXPECT_EQ(r.nonFiniteChanges, 1);
+  EXPECT_EQ(r.failPixels, 1);
+  EXPECT_EQ(r.maxError, 0.0);
+  EXPECT_EQ(r.verdict, ct::Verdict::Fail);
+  o.metric = ct::DiffMetric::Mean;  // other metrics gate it too
+  EXPECT_EQ(ct::diffImages(a, b, o).verdict, ct::Verdict::Fail);
+}

@@ -90,3 +90,22 @@ TEST(Tonemap, FilmicCurveAndClamp) {
 
 }  // namespace
 }  // namespace ct
+
+namespace ct {
+namespace {
+
+TEST(CurveRanges, CurvatureColourIsLogarithmicAndSpansTheRange) {
+  CurveRanges r;
+  r.curvatureMin = 0.0;
+  r.curvatureMax = 100.0;
+  EXPECT_DOUBLE_EQ(curvatureColorParam(0.0, r), 0.0);
+  EXPECT_DOUBLE_EQ(curvatureColorParam(100.0, r), 1.0);
+  // g = log(k + 1): g(9) - g(0) = log 10 is half of g(100) - g(0) ~ log 101.
+  EXPECT_NEAR(curvatureColorParam(9.0, r), std::log(10.0) / std::log(101.0), 1e-12);
+  // A jump from 2 to 3 (a C1 joint) moves the colour as much as one from 20 to ~31.
+  const double low = curvatureColorParam(3.0, r) - curvatureColorParam(2.0, r);
+  EXPECT_GT(low, 0.05);
+}
+
+}  // namespace
+}  // namespace ct

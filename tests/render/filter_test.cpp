@@ -45,22 +45,19 @@ TEST(Filter, ImportanceSamplingReproducesFilteredMoments) {
     }
     const double expectX2 = num1 / den;           // y integrates out
     const double expectCos = num2 / den * 1.0;    // E[1 + y] = 1 by symmetry
-    double sw = 0.0, sw2 = 0.0, s1 = 0.0, s2 = 0.0;
+    double sw = 0.0, s1 = 0.0, s2 = 0.0;
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     for (int i = 0; i < 200000; ++i) {
       float w = 0.0f;
       const glm::vec2 o = f.sample({u(rng), u(rng)}, w);
       ASSERT_LE(std::abs(o.x), 1.5f);
-      ASSERT_LT(w, 4.5f);  // bounded: at most ~2 per axis, in the sparse tails
-      sw2 += (w - 1.0) * (w - 1.0);
+      ASSERT_EQ(w, 1.0f);  // exact importance sampling of the tabulated filter
       sw += w;
       s1 += w * o.x * o.x;
       s2 += w * std::cos(2.0 * o.x) * (1.0 + o.y);
     }
-    EXPECT_NEAR(sw / 200000.0, 1.0, 0.01);  // nearly exact importance sampling
-    EXPECT_LT(sw2 / 200000.0, 0.01);
-    EXPECT_NEAR(s1 / sw, expectX2, 0.01 * expectX2);
+    EXPECT_NEAR(s1 / sw, expectX2, 0.01 * expectX2);  // the exact filter's moments
     EXPECT_NEAR(s2 / sw, expectCos, 0.01);
   }
 }
