@@ -12,3 +12,5 @@ add_executable(curvetrace
 target_compile_definitions(curvetrace PRIVATE CT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(curvetrace PRIVATE ct_render ct_image ct_geometry ct_scene ct_curves
                                          CLI11::CLI11 ct_warnings)
+# The binary sits at the top of the build tree: build/curvetrace.
+set_target_properties(curvetrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -84,7 +84,9 @@ std::vector<std::string> splitFormats(const std::string& text) {
     validateOutputPath("x." + f);
     if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
   }
-  if (out.empty()) throw std::invalid_argument("--format: expected a list such as png or png,exr, got '" + text + "'");
+  if (out.empty())
+    throw std::invalid_argument("--format: expected a list such as png or png,exr, got '" + text +
+                                "'");
   return out;
 }
 
@@ -128,7 +130,8 @@ std::string optionsKey(const BatchCliOptions& o, const std::vector<std::string>&
 }
 
 /// Every manifest in the folder (and the one this run writes), newest entry per input last.
-std::map<std::string, ManifestEntry> previousEntries(const std::string& outDir, const std::string& ownManifest) {
+std::map<std::string, ManifestEntry> previousEntries(const std::string& outDir,
+                                                     const std::string& ownManifest) {
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(outDir, ec)) {
@@ -150,14 +153,16 @@ std::map<std::string, ManifestEntry> previousEntries(const std::string& outDir, 
         if (it == entries.end() || it->second.finished <= e.finished) entries[e.input] = e;
       }
     } catch (const std::exception& ex) {
-      std::cerr << "curvetrace batch: warning: ignoring unreadable manifest " << f.string() << ": " << ex.what() << "\n";
+      std::cerr << "curvetrace batch: warning: ignoring unreadable manifest " << f.string() << ": "
+                << ex.what() << "\n";
     }
   }
   return entries;
 }
 
 /// Up to date: same options, same outputs, every output newer than every dependency.
-bool upToDate(const BatchItem& item, const ManifestEntry& e, const std::string& key, const std::string& outDir) {
+bool upToDate(const BatchItem& item, const ManifestEntry& e, const std::string& key,
+              const std::string& outDir) {
   if (e.options != key || e.outputs.size() != item.outputs.size()) return false;
   std::error_code ec;
   std::vector<std::string> deps = e.dependencies;
@@ -176,15 +181,36 @@ bool upToDate(const BatchItem& item, const ManifestEntry& e, const std::string& 
   return true;
 }
 
+/// The files' newest modification time as an image DateTime ("YYYY:MM:DD HH:MM:SS", UTC).
+/// Without it OpenEXR stamps the time of writing, and two renders of the same input
+/// would differ in their bytes; with it the files are reproducible.
+std::string contentDate(const std::string& input, const std::vector<std::string>& dependencies) {
+  std::error_code ec;
+  auto newest = fs::last_write_time(input, ec);
+  for (const std::string& d : dependencies) {
+    const auto t = fs::last_write_time(d, ec);
+    if (!ec) newest = std::max(newest, t);
+  }
+  const auto sys =
+      std::chrono::time_point_cast<std::chrono::seconds>(std::chrono::file_clock::to_sys(newest));
+  const std::time_t tt = std::chrono::system_clock::to_time_t(sys);
+  std::tm tm{};
+  gmtime_r(&tt, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
+  return buf;
+}
+
 ShardSpec chooseShard(const std::string& flag) {
   if (!flag.empty()) return parseShardSpec(flag);
-  if (auto env = shardFromEnvironment([](const char* name) { return std::getenv(name); })) return *env;
+  if (auto env = shardFromEnvironment([](const char* name) { return std::getenv(name); }))
+    return *env;
   return {};
 }
 
 /// Renders one input into its outputs and fills the manifest entry.
-void renderItem(const BatchItem& item, const BatchCliOptions& o, const std::string& outDir, int threads,
-                ManifestEntry& entry) {
+void renderItem(const BatchItem& item, const BatchCliOptions& o, const std::string& outDir,
+                int threads, ManifestEntry& entry) {
   std::vector<std::string> paths;
   for (const std::string& f : item.outputs) paths.push_back((fs::path(outDir) / f).string());
   std::optional<std::pair<int, int>> res;
@@ -200,6 +226,7 @@ void renderItem(const BatchItem& item, const BatchCliOptions& o, const std::stri
     SheetRenderOptions ro;
     ro.threads = threads;
     ro.cancel = &interruptFlag();
+    ro.metadata.emplace_back("DateTime", contentDate(item.input, entry.dependencies));
     interrupted = renderSheetTo(sheet, paths, ro).interrupted;
   } else {
     SceneDesc desc = loadScene(item.input);
@@ -212,22 +239,35 @@ void renderItem(const BatchItem& item, const BatchCliOptions& o, const std::stri
     if (!interrupted) {
       OutputInfo info;
       info.isa = r.isa;
-      for (const std::string& p : paths) writeFilm(p, r.film, desc, info);
+      auto meta = outputMetadata(desc, info);
+      meta.emplace_back("DateTime", contentDate(item.input, entry.dependencies));
+      for (const std::string& p : paths) {
+        const std::string ext = fs::path(p).extension().string();
+        const bool jpeg = ext == ".jpg" || ext == ".jpeg" || ext == ".JPG" || ext == ".JPEG";
+        const Image image = isLinearOutput(p) ? filmToImage(r.film, desc.film)
+                                              : filmToDisplayImage(r.film, desc.film, !jpeg);
+        writeOutputImage(p, image, meta, desc.film.halfFloat);
+      }
     }
   }
   if (interrupted) throw std::runtime_error("interrupted");
   entry.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The hash is of the pixels as stored, read back, so it can be checked against the files.
   for (std::size_t i = 0; i < paths.size(); ++i)
-    entry.outputs.push_back({item.outputs[i], formatImageHash(imagePixelHash(readImage(paths[i])))});
+    entry.outputs.push_back(
+        {item.outputs[i], formatImageHash(imagePixelHash(readImage(paths[i])))});
   entry.finished = utcNow();
   entry.status = "rendered";
 }
 
 int runBatch(const BatchCliOptions& o) {
-  if (o.jobs < 1) throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(o.jobs));
-  if (o.threads < 0) throw std::invalid_argument("--threads must be >= 0 (0 = all cores), got " + std::to_string(o.threads));
-  if (o.spp && *o.spp <= 0) throw std::invalid_argument("--spp must be positive, got " + std::to_string(*o.spp));
+  if (o.jobs < 1)
+    throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(o.jobs));
+  if (o.threads < 0)
+    throw std::invalid_argument("--threads must be >= 0 (0 = all cores), got " +
+                                std::to_string(o.threads));
+  if (o.spp && *o.spp <= 0)
+    throw std::invalid_argument("--spp must be positive, got " + std::to_string(*o.spp));
   if (!o.res.empty()) parseResolutionOption(o.res, "--res");
   const std::vector<std::string> formats = splitFormats(o.formats);
   const ShardSpec shard = chooseShard(o.shard);
@@ -265,9 +305,9 @@ int runBatch(const BatchCliOptions& o) {
   const std::string manifestPath =
       !o.manifest.empty() ? o.manifest
       : shard.count == 1  ? (fs::path(o.outDir) / "manifest.json").string()
-                          : (fs::path(o.outDir) / ("manifest-" + std::to_string(shard.index) + "-of-" +
-                                                   std::to_string(shard.count) + ".json"))
-                                .string();
+                          : (fs::path(o.outDir) / ("manifest-" + std::to_string(shard.index) +
+                                                  "-of-" + std::to_string(shard.count) + ".json"))
+                               .string();
   std::vector<ManifestEntry> entries(mine.size());
   std::vector<bool> todo(mine.size(), true);
   if (o.resume) {
@@ -284,8 +324,8 @@ int runBatch(const BatchCliOptions& o) {
   const std::size_t toRender = static_cast<std::size_t>(std::count(todo.begin(), todo.end(), true));
 
   if (o.dryRun || !o.quiet) {
-    std::printf("shard %d/%d: %zu of %zu inputs, %zu to render\n", shard.index, shard.count, mine.size(), all.size(),
-                toRender);
+    std::printf("shard %d/%d: %zu of %zu inputs, %zu to render\n", shard.index, shard.count,
+                mine.size(), all.size(), toRender);
   }
   if (o.dryRun) {
     for (std::size_t i = 0; i < mine.size(); ++i) {
@@ -330,7 +370,8 @@ int runBatch(const BatchCliOptions& o) {
   for (std::size_t i = 0; i < mine.size(); ++i)
     if (todo[i]) work.push_back(i);
   const int total = o.threads > 0 ? o.threads : availableCores();
-  const int concurrent = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(o.jobs), std::max<std::size_t>(1, work.size())));
+  const int concurrent = static_cast<int>(std::min<std::size_t>(
+      static_cast<std::size_t>(o.jobs), std::max<std::size_t>(1, work.size())));
   const int threadsEach = std::max(1, total / concurrent);
   std::size_t done = 0;
   int failed = 0;
@@ -372,21 +413,31 @@ int runBatch(const BatchCliOptions& o) {
 
 void registerBatchCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<BatchCliOptions>();
-  auto* cmd = app.add_subcommand("batch", "Render many scenes and sheets into a folder, with a manifest; shardable");
-  cmd->add_option("inputs", opts->inputs, "Scene or sheet files (JSON)")->required()->check(CLI::ExistingFile);
+  auto* cmd = app.add_subcommand(
+      "batch", "Render many scenes and sheets into a folder, with a manifest; shardable");
+  cmd->add_option("inputs", opts->inputs, "Scene or sheet files (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out-dir", opts->outDir, "Folder for the images and the manifest")->required();
-  cmd->add_option("--jobs", opts->jobs, "Inputs rendered at once (default 1); threads are shared out between them");
-  cmd->add_option("--threads", opts->threads, "Threads in total (default: all cores this process may use)");
-  cmd->add_option("--shard", opts->shard,
-                  "Render only part i/N (0-based) of the sorted inputs; default from SLURM_ARRAY_TASK_ID/"
-                  "SLURM_ARRAY_TASK_COUNT or JOB_COMPLETION_INDEX/CURVETRACE_SHARD_COUNT");
-  cmd->add_flag("--resume", opts->resume, "Skip inputs whose outputs are up to date (per the manifests in --out-dir)");
+  cmd->add_option("--jobs", opts->jobs,
+                  "Inputs rendered at once (default 1); threads are shared out between them");
+  cmd->add_option("--threads", opts->threads,
+                  "Threads in total (default: all cores this process may use)");
+  cmd->add_option(
+      "--shard", opts->shard,
+      "Render only part i/N (0-based) of the sorted inputs; default from SLURM_ARRAY_TASK_ID/"
+      "SLURM_ARRAY_TASK_COUNT or JOB_COMPLETION_INDEX/CURVETRACE_SHARD_COUNT");
+  cmd->add_flag("--resume", opts->resume,
+                "Skip inputs whose outputs are up to date (per the manifests in --out-dir)");
   cmd->add_option("--spp", opts->spp, "Samples per pixel for every input");
   cmd->add_option("--res", opts->res, "Resolution WIDTHxHEIGHT for scenes, cell size for sheets");
-  cmd->add_option("--format", opts->formats, "Output formats, comma-separated (default png; e.g. png,exr)");
-  cmd->add_option("--manifest", opts->manifest,
-                  "Manifest file (default <out-dir>/manifest.json, or manifest-<i>-of-<N>.json for a shard)");
-  cmd->add_flag("--dry-run", opts->dryRun, "Print what this shard would render and skip, render nothing");
+  cmd->add_option("--format", opts->formats,
+                  "Output formats, comma-separated (default png; e.g. png,exr)");
+  cmd->add_option(
+      "--manifest", opts->manifest,
+      "Manifest file (default <out-dir>/manifest.json, or manifest-<i>-of-<N>.json for a shard)");
+  cmd->add_flag("--dry-run", opts->dryRun,
+                "Print what this shard would render and skip, render nothing");
   cmd->add_flag("-q,--quiet", opts->quiet, "Print only errors");
   cmd->callback([opts, &action] { action = [opts] { return runBatch(*opts); }; });
 }

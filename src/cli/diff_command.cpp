@@ -42,7 +42,8 @@ struct DiffCliOptions {
   std::string crop;
   std::string mask;
   std::string noiseSamples;
-  std::optional<float> edgeFail, edgeWarn, interiorFail, interiorWarn, backgroundFail, backgroundWarn;
+  std::optional<float> edgeFail, edgeWarn, interiorFail, interiorWarn, backgroundFail,
+      backgroundWarn;
   std::optional<std::int64_t> coverageFail;
   bool quiet = false;
   DiffOptions diff;
@@ -62,7 +63,8 @@ std::vector<std::string> splitList(const std::string& s) {
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -80,7 +82,8 @@ int parseInt(const std::string& s, const std::string& what) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != s.size()) throw CLI::ValidationError(what, "'" + s + "' is not an integer");
+  if (used == 0 || used != s.size())
+    throw CLI::ValidationError(what, "'" + s + "' is not an integer");
   return v;
 }
 
@@ -92,7 +95,8 @@ double parseDouble(const std::string& s, const std::string& what) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != s.size()) throw CLI::ValidationError(what, "'" + s + "' is not a number");
+  if (used == 0 || used != s.size())
+    throw CLI::ValidationError(what, "'" + s + "' is not a number");
   return v;
 }
 
@@ -103,8 +107,10 @@ void finishOptions(DiffCliOptions& o) {
       {"auto", DiffMetric::Auto}, {"pixels", DiffMetric::Pixels}, {"mean", DiffMetric::Mean},
       {"rmse", DiffMetric::Rmse}, {"psnr", DiffMetric::Psnr},     {"max", DiffMetric::Max},
       {"flip", DiffMetric::Flip}, {"noise", DiffMetric::Noise}};
-  static const std::map<std::string, FlipMode> flips{
-      {"auto", FlipMode::Auto}, {"ldr", FlipMode::Ldr}, {"hdr", FlipMode::Hdr}, {"off", FlipMode::Off}};
+  static const std::map<std::string, FlipMode> flips{{"auto", FlipMode::Auto},
+                                                     {"ldr", FlipMode::Ldr},
+                                                     {"hdr", FlipMode::Hdr},
+                                                     {"off", FlipMode::Off}};
   o.diff.metric = metrics.at(o.metric);
   o.diff.flip = flips.at(o.flip);
   o.diff.channels = splitList(o.channels);
@@ -114,17 +120,20 @@ void finishOptions(DiffCliOptions& o) {
     o.diff.idChannels = splitList(o.idChannels);
   if (!o.crop.empty()) {
     const std::vector<std::string> parts = splitList(o.crop);
-    if (parts.size() != 4) throw CLI::ValidationError("--crop", "expected x,y,w,h, got '" + o.crop + "'");
-    PixelRect r{parseInt(parts[0], "--crop"), parseInt(parts[1], "--crop"), parseInt(parts[2], "--crop"),
-                parseInt(parts[3], "--crop")};
+    if (parts.size() != 4)
+      throw CLI::ValidationError("--crop", "expected x,y,w,h, got '" + o.crop + "'");
+    PixelRect r{parseInt(parts[0], "--crop"), parseInt(parts[1], "--crop"),
+                parseInt(parts[2], "--crop"), parseInt(parts[3], "--crop")};
     if (r.x < 0 || r.y < 0 || r.width <= 0 || r.height <= 0)
-      throw CLI::ValidationError("--crop", "x and y must be >= 0 and w, h > 0, got '" + o.crop + "'");
+      throw CLI::ValidationError("--crop",
+                                 "x and y must be >= 0 and w, h > 0, got '" + o.crop + "'");
     o.diff.crop = r;
   }
   if (!o.noiseSamples.empty()) {
     const std::vector<std::string> parts = splitList(o.noiseSamples);
     if (parts.empty() || parts.size() > 2)
-      throw CLI::ValidationError("--noise-samples", "expected N or NA,NB, got '" + o.noiseSamples + "'");
+      throw CLI::ValidationError("--noise-samples",
+                                 "expected N or NA,NB, got '" + o.noiseSamples + "'");
     o.diff.noiseSamplesA = parseDouble(parts[0], "--noise-samples");
     o.diff.noiseSamplesB = parseDouble(parts.back(), "--noise-samples");
     if (o.diff.noiseSamplesA < 2.0 || o.diff.noiseSamplesB < 2.0)
@@ -185,10 +194,10 @@ int runDiff(DiffCliOptions& o) {
 void registerDiffCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<DiffCliOptions>();
   DiffCliOptions& o = *opts;
-  auto* cmd = app.add_subcommand(
-      "diff",
-      "Compare image B against reference A. Exit: 0 pass, 1 warning, 2 failure, 3 size/channel mismatch, "
-      "4 file error (see docs/diff.md)");
+  auto* cmd = app.add_subcommand("diff",
+                                 "Compare image B against reference A. Exit: 0 pass, 1 warning, 2 "
+                                 "failure, 3 size/channel mismatch, "
+                                 "4 file error (see docs/diff.md)");
   cmd->add_option("A", o.a, "Reference image (any OIIO format)")->required();
   cmd->add_option("B", o.b, "Test image")->required();
 
@@ -199,50 +208,72 @@ void registerDiffCommand(CLI::App& app, Action& action) {
   cmd->add_flag("-q,--quiet", o.quiet, "Print nothing on stdout");
 
   const auto nonNegative = CLI::NonNegativeNumber;
-  cmd->add_option("--fail", o.diff.failThreshold, "Failure threshold of |A-B| per value (idiff: 1e-6)")
+  cmd->add_option("--fail", o.diff.failThreshold,
+                  "Failure threshold of |A-B| per value (idiff: 1e-6)")
       ->check(nonNegative);
   cmd->add_option("--failpercent", o.diff.failPercent, "Allowed percentage of failing pixels (0)")
       ->check(CLI::Range(0.0f, 100.0f));
-  cmd->add_option("--hardfail", o.diff.hardFail, "Fail if any value differs by more (inf)")->check(nonNegative);
+  cmd->add_option("--hardfail", o.diff.hardFail, "Fail if any value differs by more (inf)")
+      ->check(nonNegative);
   cmd->add_option("--warn", o.diff.warnThreshold, "Warning threshold of |A-B| per value (1e-6)")
       ->check(nonNegative);
   cmd->add_option("--warnpercent", o.diff.warnPercent, "Allowed percentage of warning pixels (0)")
       ->check(CLI::Range(0.0f, 100.0f));
-  cmd->add_option("--hardwarn", o.diff.hardWarn, "Warn if any value differs by more (inf)")->check(nonNegative);
-  cmd->add_option("--metric", o.metric,
-                  "Statistic that gates the verdict: auto (noise when both have variance.*, else pixels), "
-                  "pixels, mean, rmse, psnr (dB, thresholds are minimums), max, flip, noise")
+  cmd->add_option("--hardwarn", o.diff.hardWarn, "Warn if any value differs by more (inf)")
+      ->check(nonNegative);
+  cmd->add_option(
+         "--metric", o.metric,
+         "Statistic that gates the verdict: auto (noise when both have variance.*, else pixels), "
+         "pixels, mean, rmse, psnr (dB, thresholds are minimums), max, flip, noise")
       ->check(CLI::IsMember({"auto", "pixels", "mean", "rmse", "psnr", "max", "flip", "noise"}));
-  cmd->add_flag("--allow-nonfinite", o.diff.allowNonFinite, "NaN/Inf values warn instead of failing");
-  cmd->add_flag("--allow-negative", o.diff.allowNegative, "Negative colour/variance values warn instead of failing");
-  cmd->add_option("--list", o.diff.maxListed, "How many offending pixels to list (10)")->check(nonNegative);
+  cmd->add_flag("--allow-nonfinite", o.diff.allowNonFinite,
+                "NaN/Inf values warn instead of failing");
+  cmd->add_flag("--allow-negative", o.diff.allowNegative,
+                "Negative colour/variance values warn instead of failing");
+  cmd->add_option("--list", o.diff.maxListed, "How many offending pixels to list (10)")
+      ->check(nonNegative);
 
-  cmd->add_option("--channels", o.channels, "Compare only these channels or layers, comma-separated (R,G,B,diffuse)");
-  cmd->add_flag("--resize", o.diff.resize, "Resample B to A's resolution instead of failing with exit 3");
+  cmd->add_option("--channels", o.channels,
+                  "Compare only these channels or layers, comma-separated (R,G,B,diffuse)");
+  cmd->add_flag("--resize", o.diff.resize,
+                "Resample B to A's resolution instead of failing with exit 3");
   cmd->add_option("--id-channels", o.idChannels,
                   "Channels compared exactly (default: names with an 'id' token); 'none' for none");
   cmd->add_option("--crop", o.crop, "Compare only the rectangle x,y,w,h (pixels, top-left origin)");
-  cmd->add_option("--mask", o.mask, "Compare only pixels whose first channel in this image is > 0.5");
-  cmd->add_option("--coverage-channel", o.diff.coverageChannel,
-                  "Channel giving coverage for pixel classes (default: A, else the first ID channel)");
-  cmd->add_option("--background-id", o.diff.backgroundId, "ID value of pixels that hit nothing (-1)");
-  cmd->add_option("--edge-fail", o.edgeFail, "Fail threshold for curve-edge pixels")->check(nonNegative);
-  cmd->add_option("--edge-warn", o.edgeWarn, "Warn threshold for curve-edge pixels")->check(nonNegative);
-  cmd->add_option("--interior-fail", o.interiorFail, "Fail threshold for curve-interior pixels")->check(nonNegative);
-  cmd->add_option("--interior-warn", o.interiorWarn, "Warn threshold for curve-interior pixels")->check(nonNegative);
-  cmd->add_option("--background-fail", o.backgroundFail, "Fail threshold for background pixels")->check(nonNegative);
-  cmd->add_option("--background-warn", o.backgroundWarn, "Warn threshold for background pixels")->check(nonNegative);
-  cmd->add_option("--coverage-fail", o.coverageFail, "Fail if more pixels than this change coverage")
+  cmd->add_option("--mask", o.mask,
+                  "Compare only pixels whose first channel in this image is > 0.5");
+  cmd->add_option(
+      "--coverage-channel", o.diff.coverageChannel,
+      "Channel giving coverage for pixel classes (default: A, else the first ID channel)");
+  cmd->add_option("--background-id", o.diff.backgroundId,
+                  "ID value of pixels that hit nothing (-1)");
+  cmd->add_option("--edge-fail", o.edgeFail, "Fail threshold for curve-edge pixels")
+      ->check(nonNegative);
+  cmd->add_option("--edge-warn", o.edgeWarn, "Warn threshold for curve-edge pixels")
+      ->check(nonNegative);
+  cmd->add_option("--interior-fail", o.interiorFail, "Fail threshold for curve-interior pixels")
+      ->check(nonNegative);
+  cmd->add_option("--interior-warn", o.interiorWarn, "Warn threshold for curve-interior pixels")
+      ->check(nonNegative);
+  cmd->add_option("--background-fail", o.backgroundFail, "Fail threshold for background pixels")
+      ->check(nonNegative);
+  cmd->add_option("--background-warn", o.backgroundWarn, "Warn threshold for background pixels")
+      ->check(nonNegative);
+  cmd->add_option("--coverage-fail", o.coverageFail,
+                  "Fail if more pixels than this change coverage")
       ->check(nonNegative);
 
-  cmd->add_option("--noise-alpha", o.diff.noiseAlpha, "False-positive rate of the noise-aware test (0.001)")
+  cmd->add_option("--noise-alpha", o.diff.noiseAlpha,
+                  "False-positive rate of the noise-aware test (0.001)")
       ->check(CLI::Range(1e-12, 0.5));
-  cmd->add_option("--noise-samples", o.noiseSamples,
-                  "Samples per pixel behind the variances, N or NA,NB (default: curvetrace:spp metadata, "
-                  "else a normal test)");
+  cmd->add_option(
+      "--noise-samples", o.noiseSamples,
+      "Samples per pixel behind the variances, N or NA,NB (default: curvetrace:spp metadata, "
+      "else a normal test)");
   cmd->add_option("--flip", o.flip, "FLIP variant: auto (HDR for EXR inputs), ldr, hdr, off")
       ->check(CLI::IsMember({"auto", "ldr", "hdr", "off"}));
-  cmd->add_option("--ppd", o.diff.pixelsPerDegree, "FLIP observer: pixels per degree of visual angle (67)")
+  cmd->add_option("--ppd", o.diff.pixelsPerDegree,
+                  "FLIP observer: pixels per degree of visual angle (67)")
       ->check(CLI::PositiveNumber);
 
   cmd->callback([&action, opts] {

@@ -44,7 +44,9 @@ int runPlot(const PlotCliOptions& o) {
   po.height = h;
   po.spp = o.spp;
   po.title = !o.noTitle;
-  if (o.threads < 0) throw std::invalid_argument("--threads must be >= 0 (0 = all cores), got " + std::to_string(o.threads));
+  if (o.threads < 0)
+    throw std::invalid_argument("--threads must be >= 0 (0 = all cores), got " +
+                                std::to_string(o.threads));
   const std::string output = o.output.empty() ? "out/basis_" + o.type + ".png" : o.output;
   validateOutputPath(output);
 
@@ -55,12 +57,14 @@ int runPlot(const PlotCliOptions& o) {
   OutputInfo info;
   info.isa = rendered.isa;
   auto meta = outputMetadata(plot.scene, info);
-  meta.emplace_back("curvetrace:basis", basisPlotTypeName(po.type) + " degree " + std::to_string(po.degree));
+  meta.emplace_back("curvetrace:basis",
+                    basisPlotTypeName(po.type) + " degree " + std::to_string(po.degree));
   writeOutputImage(output, image, meta, plot.scene.film.halfFloat);
   if (!o.quiet) {
     std::printf("plotted %zu blending functions of %s (degree %d) in %.3f s\nwrote %s\n",
-                blendingFunctionCurves(po.type, po.degree).size(), basisPlotTypeName(po.type).c_str(), po.degree,
-                rendered.stats.seconds, output.c_str());
+                blendingFunctionCurves(po.type, po.degree).size(),
+                basisPlotTypeName(po.type).c_str(), po.degree, rendered.stats.seconds,
+                output.c_str());
     std::fflush(stdout);
   }
   return 0;
@@ -70,16 +74,19 @@ int runPlot(const PlotCliOptions& o) {
 
 void registerPlotBasisCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<PlotCliOptions>();
-  auto* cmd = app.add_subcommand("plot-basis", "Render a basis's blending functions b_i(t) on [0, 1] as a plot");
+  auto* cmd = app.add_subcommand("plot-basis",
+                                 "Render a basis's blending functions b_i(t) on [0, 1] as a plot");
   cmd->add_option("type", opts->type, "Basis: lagrange, bezier, hermite, bspline, catmull_rom")
       ->required()
       ->check(CLI::IsMember(basisPlotTypeNames()));
   cmd->add_option("--degree", opts->degree,
                   "Degree (default 3): lagrange and bezier 1.." + std::to_string(kMaxPlotDegree) +
                       ", bspline 1..5, hermite and catmull_rom 3");
-  cmd->add_option("-o,--output", opts->output, "Output image (.png, .exr, ...); default out/basis_<type>.png");
+  cmd->add_option("-o,--output", opts->output,
+                  "Output image (.png, .exr, ...); default out/basis_<type>.png");
   cmd->add_option("--res", opts->res, "Resolution WIDTHxHEIGHT (default 640x400)");
-  cmd->add_option("--spp", opts->spp, "Samples per pixel (default 16)")->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--spp", opts->spp, "Samples per pixel (default 16)")
+      ->check(CLI::Range(1, 1 << 16));
   cmd->add_option("--threads", opts->threads, "Threads (default: all cores)");
   cmd->add_flag("--no-title", opts->noTitle, "Leave out the title line");
   cmd->add_flag("-q,--quiet", opts->quiet, "No summary");

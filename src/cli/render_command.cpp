@@ -149,7 +149,7 @@ int runRender(const RenderCliOptions& o) {
 void registerRenderCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<RenderCliOptions>();
   auto* cmd = app.add_subcommand("render", "Render a scene file to EXR/PNG images");
-  cmd->add_option("scene", opts->scene, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scene", opts->scene, "Scene file (JSON)")->required();
   cmd->add_option("-o,--output", opts->outputs,
                   "Output image; format by extension (.exr, .png, .jpg, .tif); repeatable. "
                   "Default: the scene's film.outputs, else out/<scene>.png");

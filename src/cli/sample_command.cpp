@@ -142,10 +142,11 @@ std::vector<const CurveDesc*> selectCurves(const SceneDesc& scene, const SampleO
     for (const CurveDesc& c : scene.curves)
       if (c.name == want) found = &c;
     if (!found) {
-      std::vector<std::string> shown(names.begin(),
-                                     names.begin() + static_cast<std::ptrdiff_t>(
-                                                         std::min<std::size_t>(names.size(), 30)));
-      std::string list = names.empty() ? "it has no curves" : "its curves are " + quotedList(shown, ", ");
+      std::vector<std::string> shown(
+          names.begin(),
+          names.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(names.size(), 30)));
+      std::string list =
+          names.empty() ? "it has no curves" : "its curves are " + quotedList(shown, ", ");
       if (names.size() > shown.size())
         list += " and " + std::to_string(names.size() - shown.size()) + " more";
       throw std::runtime_error("--curve: no curve named `" + want + "` in " + o.file +
@@ -189,9 +190,9 @@ std::string writeSamples(const std::vector<Sampled>& curves, const SampleOptions
       const Sampled& s = curves[i];
       const Curve& c = *s.desc->curve;
       out += i ? ",\n" : "\n";
-      out += "  {\"name\": " + jsonString(s.desc->name) + ", \"type\": " +
-             jsonString(std::string(c.kind())) + ", \"domain\": " + rangeText(c.domain()) +
-             ", \"samples\": [";
+      out += "  {\"name\": " + jsonString(s.desc->name) +
+             ", \"type\": " + jsonString(std::string(c.kind())) +
+             ", \"domain\": " + rangeText(c.domain()) + ", \"samples\": [";
       for (std::size_t k = 0; k < s.ts.size(); ++k) {
         const CurveDerivs d = c.evaluate(s.ts[k]);
         out += k ? ",\n    {\"t\": " : "\n    {\"t\": ";
@@ -256,9 +257,9 @@ std::string writeBeziers(const std::vector<const CurveDesc*>& curves, const Samp
       }
     } else if (o.format == "json") {
       out += i ? ",\n" : "\n";
-      out += "  {\"name\": " + jsonString(desc.name) + ", \"type\": " +
-             jsonString(std::string(desc.curve->kind())) + ", \"exact\": " +
-             (conv.exact ? "true" : "false") + ", \"max_error\": ";
+      out += "  {\"name\": " + jsonString(desc.name) +
+             ", \"type\": " + jsonString(std::string(desc.curve->kind())) +
+             ", \"exact\": " + (conv.exact ? "true" : "false") + ", \"max_error\": ";
       appendNumber(out, conv.maxError);
       out += ", \"segments\": [";
       for (std::size_t k = 0; k < conv.segments.size(); ++k) {
@@ -344,8 +345,8 @@ int runSample(const SampleOptions& opts, bool samplesGiven) {
           if (!d.contains(t)) {
             std::string msg = "--at: t = ";
             appendNumber(msg, t);
-            throw std::runtime_error(msg + " is outside the domain " + rangeText(d) + " of curve `" +
-                                     c->name + "`");
+            throw std::runtime_error(msg + " is outside the domain " + rangeText(d) +
+                                     " of curve `" + c->name + "`");
           }
       }
       rows += at.empty() ? o.samples : at.size();

@@ -38,7 +38,8 @@ ThreadPlan planSheetThreads(std::size_t tasks, int threads) {
   return {1, total};
 }
 
-void runConcurrently(std::size_t count, int concurrent, const std::function<void(std::size_t)>& fn) {
+void runConcurrently(std::size_t count, int concurrent,
+                     const std::function<void(std::size_t)>& fn) {
   std::vector<std::exception_ptr> errors(count);
   auto runOne = [&](std::size_t i) {
     try {
@@ -47,7 +48,8 @@ void runConcurrently(std::size_t count, int concurrent, const std::function<void
       errors[i] = std::current_exception();
     }
   };
-  const std::size_t workers = std::min<std::size_t>(count, static_cast<std::size_t>(std::max(1, concurrent)));
+  const std::size_t workers =
+      std::min<std::size_t>(count, static_cast<std::size_t>(std::max(1, concurrent)));
   if (workers <= 1) {
     for (std::size_t i = 0; i < count; ++i) runOne(i);
   } else {
@@ -83,8 +85,10 @@ RenderedScene renderSceneDesc(const SceneDesc& desc, int threads, const std::str
 
 std::pair<int, int> parseResolutionOption(const std::string& text, const std::string& option) {
   const auto bad = [&]() {
-    return std::invalid_argument(option + ": expected WIDTHxHEIGHT with whole numbers from 1 to 16384 (e.g. 320x240), got '" +
-                                 text + "'");
+    return std::invalid_argument(
+        option +
+        ": expected WIDTHxHEIGHT with whole numbers from 1 to 16384 (e.g. 320x240), got '" + text +
+        "'");
   };
   const auto x = text.find_first_of("xX");
   if (x == std::string::npos || x == 0 || x + 1 >= text.size()) throw bad();
@@ -98,7 +102,8 @@ std::pair<int, int> parseResolutionOption(const std::string& text, const std::st
 
 bool isLinearOutput(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".exr";
 }
 
@@ -117,25 +122,29 @@ void drawPlotLabels(Image& image, const std::vector<PlotLabel>& labels, bool lin
     const TextAlignY ay = l.alignY == PlotLabel::AlignY::Top      ? TextAlignY::Top
                           : l.alignY == PlotLabel::AlignY::Center ? TextAlignY::Center
                                                                   : TextAlignY::Bottom;
-    drawText(image, static_cast<int>(std::lround(l.x)), static_cast<int>(std::lround(l.y)), l.text, style, ax, ay);
+    drawText(image, static_cast<int>(std::lround(l.x)), static_cast<int>(std::lround(l.y)), l.text,
+             style, ax, ay);
   }
 }
 
-Image renderedImage(const RenderedScene& rendered, const SceneDesc& desc, const std::vector<PlotLabel>& labels,
-                    bool linear) {
-  Image img = linear ? filmToImage(rendered.film, desc.film) : filmToDisplayImage(rendered.film, desc.film);
+Image renderedImage(const RenderedScene& rendered, const SceneDesc& desc,
+                    const std::vector<PlotLabel>& labels, bool linear) {
+  Image img =
+      linear ? filmToImage(rendered.film, desc.film) : filmToDisplayImage(rendered.film, desc.film);
   drawPlotLabels(img, labels, linear);
   return img;
 }
 
 void writeOutputImage(const std::string& path, const Image& image,
-                      const std::vector<std::pair<std::string, std::string>>& metadata, bool halfFloat) {
+                      const std::vector<std::pair<std::string, std::string>>& metadata,
+                      bool halfFloat) {
   validateOutputPath(path);
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty()) {
     std::error_code ec;
     fs::create_directories(parent, ec);
-    if (ec) throw ImageError(path + ": cannot create folder " + parent.string() + ": " + ec.message());
+    if (ec)
+      throw ImageError(path + ": cannot create folder " + parent.string() + ": " + ec.message());
   }
   WriteOptions wo;
   wo.halfFloat = halfFloat;
@@ -188,17 +197,20 @@ SheetRenderResult renderSheetTo(const SheetDesc& sheet, const std::vector<std::s
   std::mutex printMutex;
   runConcurrently(sheet.cells.size(), plan.concurrent, [&](std::size_t i) {
     const SheetCellDesc& cell = sheet.cells[i];
-    rendered[i] = renderSceneDesc(cell.scene, plan.threadsEach, sheet.file + ": cell " + cell.name, options.cancel);
+    rendered[i] = renderSceneDesc(cell.scene, plan.threadsEach, sheet.file + ": cell " + cell.name,
+                                  options.cancel);
     if (!options.quiet) {
       const std::lock_guard<std::mutex> lock(printMutex);
-      std::printf("cell %-24s %7.3f s  (%d thread%s)\n", cell.name.c_str(), rendered[i].stats.seconds,
-                  rendered[i].stats.threads, rendered[i].stats.threads == 1 ? "" : "s");
+      std::printf("cell %-24s %7.3f s  (%d thread%s)\n", cell.name.c_str(),
+                  rendered[i].stats.seconds, rendered[i].stats.threads,
+                  rendered[i].stats.threads == 1 ? "" : "s");
       std::fflush(stdout);
     }
   });
 
   SheetRenderResult result;
-  for (const RenderedScene& r : rendered) result.interrupted = result.interrupted || r.stats.interrupted;
+  for (const RenderedScene& r : rendered)
+    result.interrupted = result.interrupted || r.stats.interrupted;
   const SheetContent content = sheetContent(sheet);
   const SheetStyle style = sheetStyle(sheet);
   const SheetLayout layout = layoutSheet(content, style);
@@ -214,6 +226,7 @@ SheetRenderResult renderSheetTo(const SheetDesc& sheet, const std::vector<std::s
     meta.emplace_back("curvetrace:cell_spp", std::to_string(sheet.cells.front().scene.film.spp));
   }
   if (result.interrupted) meta.emplace_back("curvetrace:partial", "true");
+  meta.insert(meta.end(), options.metadata.begin(), options.metadata.end());
 
   // Text is drawn on this thread only (FreeType is not used concurrently).
   for (std::size_t k = 0; k < outputs.size(); ++k) {
@@ -223,9 +236,10 @@ SheetRenderResult renderSheetTo(const SheetDesc& sheet, const std::vector<std::s
       images[i] = renderedImage(rendered[i], sheet.cells[i].scene, sheet.cells[i].labels, linear);
     std::vector<const Image*> placed(static_cast<std::size_t>(sheet.rows) * sheet.columns, nullptr);
     for (std::size_t i = 0; i < sheet.cells.size(); ++i)
-      placed[static_cast<std::size_t>(sheet.cells[i].row) * sheet.columns + sheet.cells[i].column] = &images[i];
-    Image image =
-        composeSheet(layout, content, style, placed, linear ? SheetColorSpace::Linear : SheetColorSpace::Display);
+      placed[static_cast<std::size_t>(sheet.cells[i].row) * sheet.columns + sheet.cells[i].column] =
+          &images[i];
+    Image image = composeSheet(layout, content, style, placed,
+                               linear ? SheetColorSpace::Linear : SheetColorSpace::Display);
     writeOutputImage(outputs[k], image, meta);
     if (k > 0) continue;
     result.image = std::move(image);
@@ -243,7 +257,8 @@ SheetRenderResult renderSheetTo(const SheetDesc& sheet, const std::vector<std::s
       OutputInfo info;
       info.isa = rendered[i].isa;
       info.partial = rendered[i].stats.interrupted;
-      writeOutputImage(path, images[i], outputMetadata(cell.scene, info), cell.scene.film.halfFloat);
+      writeOutputImage(path, images[i], outputMetadata(cell.scene, info),
+                       cell.scene.film.halfFloat);
       result.cellFiles.push_back(path);
     }
   }

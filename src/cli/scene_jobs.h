@@ -66,21 +66,25 @@ bool isLinearOutput(const std::string& path);
 
 /// The image written for a rendered film: linear RGBA (+AOVs) for linear outputs, display
 /// sRGB otherwise, with `labels` (plot text) drawn on top.
-Image renderedImage(const RenderedScene& rendered, const SceneDesc& desc, const std::vector<PlotLabel>& labels,
-                    bool linear);
+Image renderedImage(const RenderedScene& rendered, const SceneDesc& desc,
+                    const std::vector<PlotLabel>& labels, bool linear);
 
 /// Draws plot labels (display colours, converted for linear images).
 void drawPlotLabels(Image& image, const std::vector<PlotLabel>& labels, bool linear);
 
 /// Writes an image atomically, creating missing folders; metadata as for renders.
 void writeOutputImage(const std::string& path, const Image& image,
-                      const std::vector<std::pair<std::string, std::string>>& metadata, bool halfFloat = true);
+                      const std::vector<std::pair<std::string, std::string>>& metadata,
+                      bool halfFloat = true);
 
 struct SheetRenderOptions {
-  int threads = 0;          ///< total budget; 0 = all cores
-  std::string cellImages;   ///< folder for each cell's own image ("" = the sheet's `cell_images`, if any)
-  bool quiet = true;        ///< no per-cell progress lines
+  int threads = 0;  ///< total budget; 0 = all cores
+  std::string
+      cellImages;     ///< folder for each cell's own image ("" = the sheet's `cell_images`, if any)
+  bool quiet = true;  ///< no per-cell progress lines
   const std::atomic<bool>* cancel = nullptr;
+  std::vector<std::pair<std::string, std::string>>
+      metadata;  ///< extra attributes for the sheet image
 };
 
 /// What a sheet render produced.

@@ -39,7 +39,8 @@ struct SheetCliOptions {
 int runSheet(const SheetCliOptions& o) {
   SheetOverrides overrides;
   if (o.spp) {
-    if (*o.spp <= 0) throw std::invalid_argument("--spp must be positive, got " + std::to_string(*o.spp));
+    if (*o.spp <= 0)
+      throw std::invalid_argument("--spp must be positive, got " + std::to_string(*o.spp));
     overrides.spp = *o.spp;
   }
   if (!o.cellSize.empty()) {
@@ -47,9 +48,12 @@ int runSheet(const SheetCliOptions& o) {
     overrides.cellWidth = w;
     overrides.cellHeight = h;
   }
-  if (o.threads < 0) throw std::invalid_argument("--threads must be >= 0 (0 = all cores), got " + std::to_string(o.threads));
-  const std::string output =
-      o.output.empty() ? "out/" + std::filesystem::path(o.sheet).stem().string() + ".png" : o.output;
+  if (o.threads < 0)
+    throw std::invalid_argument("--threads must be >= 0 (0 = all cores), got " +
+                                std::to_string(o.threads));
+  const std::string output = o.output.empty()
+                                 ? "out/" + std::filesystem::path(o.sheet).stem().string() + ".png"
+                                 : o.output;
 
   const auto start = std::chrono::steady_clock::now();
   const SheetDesc sheet = loadSheet(o.sheet, overrides);
@@ -65,11 +69,12 @@ int runSheet(const SheetCliOptions& o) {
   ro.cancel = &interruptFlag();
   const ThreadPlan plan = planSheetThreads(sheet.cells.size(), o.threads);
   const SheetRenderResult result = renderSheetTo(sheet, {output}, ro);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.quiet) {
-    std::printf("sheet %dx%d cells of %dx%d, %d at a time with %d thread%s each, %.3f s\n", sheet.rows,
-                sheet.columns, sheet.cellWidth, sheet.cellHeight, plan.concurrent, plan.threadsEach,
-                plan.threadsEach == 1 ? "" : "s", seconds);
+    std::printf("sheet %dx%d cells of %dx%d, %d at a time with %d thread%s each, %.3f s\n",
+                sheet.rows, sheet.columns, sheet.cellWidth, sheet.cellHeight, plan.concurrent,
+                plan.threadsEach, plan.threadsEach == 1 ? "" : "s", seconds);
     std::printf("wrote %s (%dx%d)%s\n", output.c_str(), result.image.width, result.image.height,
                 result.interrupted ? " (partial)" : "");
     for (const std::string& f : result.cellFiles) std::printf("wrote %s\n", f.c_str());
@@ -86,11 +91,16 @@ int runSheet(const SheetCliOptions& o) {
 
 void registerSheetCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<SheetCliOptions>();
-  auto* cmd = app.add_subcommand("sheet", "Render a comparison sheet: a grid of scene variants with headers and captions");
-  cmd->add_option("sheet", opts->sheet, "Sheet file (JSON with `base` and `cells`)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", opts->output, "Output image (.png, .exr, .jpg, .tif); default out/<sheet>.png");
+  auto* cmd = app.add_subcommand(
+      "sheet", "Render a comparison sheet: a grid of scene variants with headers and captions");
+  cmd->add_option("sheet", opts->sheet, "Sheet file (JSON with `base` and `cells`)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", opts->output,
+                  "Output image (.png, .exr, .jpg, .tif); default out/<sheet>.png");
   cmd->add_option("--spp", opts->spp, "Samples per pixel for every cell (overrides the scenes)");
-  cmd->add_option("--cell-size", opts->cellSize, "Cell resolution WIDTHxHEIGHT (overrides cell_size)");
+  cmd->add_option("--cell-size", opts->cellSize,
+                  "Cell resolution WIDTHxHEIGHT (overrides cell_size)");
   cmd->add_option("--threads", opts->threads, "Threads in total (default: all cores)");
   cmd->add_option("--cells", opts->cells, "Also write each cell's own image into this folder");
   cmd->add_flag("-q,--quiet", opts->quiet, "No summary");

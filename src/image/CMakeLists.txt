@@ -3,6 +3,7 @@ add_library(ct_image STATIC
   colormap.cpp
   diff.cpp
   diff_report.cpp
+  diff_verdict.cpp
   flip.cpp
   image_hash.cpp
   image_io.cpp

@@ -1,6 +1,8 @@
 // Image comparison; see diff.h and docs/diff.md.
 #include "image/diff.h"
 
+#include "image/diff_verdict.h"
+
 #include "image/flip.h"
 #include "image/noise_aware.h"
 #include "image/pixel_classes.h"
@@ -37,7 +39,8 @@ bool isVarianceChannel(const std::string& name) {
 /// any layer ("albedo.R"), a plain luminance "Y" (not "N.Y"), and variance channels.
 bool isColorChannel(const std::string& name) {
   const std::string last = lastComponent(name);
-  return last == "R" || last == "G" || last == "B" || last == "A" || name == "Y" || isVarianceChannel(name);
+  return last == "R" || last == "G" || last == "B" || last == "A" || name == "Y" ||
+         isVarianceChannel(name);
 }
 
 /// Channel names of `img` selected by the entries (exact names or layer prefixes).
@@ -53,8 +56,9 @@ std::vector<std::string> selectByEntries(const Image& img, const std::vector<std
       }
     }
     if (!found) {
-      throw ImageMismatchError(std::string("--channels: image ") + which + " has no channel or layer '" + e +
-                               "' (it has " + joinNames(img.channels) + ")");
+      throw ImageMismatchError(std::string("--channels: image ") + which +
+                               " has no channel or layer '" + e + "' (it has " +
+                               joinNames(img.channels) + ")");
     }
   }
   return out;
@@ -64,8 +68,8 @@ std::vector<std::string> selectByEntries(const Image& img, const std::vector<std
 int requireChannel(const Image& img, const std::string& name, const char* which) {
   const int i = img.channelIndex(name);
   if (i < 0) {
-    throw ImageMismatchError(std::string("channel '") + name + "' is missing from image " + which + " (it has " +
-                             joinNames(img.channels) + ")");
+    throw ImageMismatchError(std::string("channel '") + name + "' is missing from image " + which +
+                             " (it has " + joinNames(img.channels) + ")");
   }
   return i;
 }
@@ -107,7 +111,8 @@ ChannelPlan planChannels(const Image& a, const Image& b, const DiffOptions& opt)
   }
   ChannelPlan plan;
   for (const std::string& n : names) {
-    const bool id = !opt.noIdChannels && (explicitIds.empty() ? isIdLikeChannel(n) : explicitIds.count(n) > 0);
+    const bool id =
+        !opt.noIdChannels && (explicitIds.empty() ? isIdLikeChannel(n) : explicitIds.count(n) > 0);
     if (id)
       plan.id.push_back(n);
     else if (isVarianceChannel(n))
@@ -118,16 +123,19 @@ ChannelPlan planChannels(const Image& a, const Image& b, const DiffOptions& opt)
   // Explicit ID channels outside --channels are still compared exactly.
   for (const std::string& id : explicitIds)
     if (std::find(plan.id.begin(), plan.id.end(), id) == plan.id.end()) plan.id.push_back(id);
-  if (plan.value.empty() && plan.id.empty()) throw ImageMismatchError("no channels left to compare");
+  if (plan.value.empty() && plan.id.empty())
+    throw ImageMismatchError("no channels left to compare");
   return plan;
 }
 
-void record(std::vector<PixelValue>& where, int limit, int x, int y, const std::string& ch, float a, float b) {
+void record(std::vector<PixelValue>& where, int limit, int x, int y, const std::string& ch, float a,
+            float b) {
   if (static_cast<int>(where.size()) < limit) where.push_back({x, y, ch, a, b});
 }
 
 /// NaN/Inf/negative census of one image over its compared channels.
-ValueHealth healthOf(const Image& img, const Image& other, bool isA, const std::vector<std::string>& names,
+ValueHealth healthOf(const Image& img, const Image& other, bool isA,
+                     const std::vector<std::string>& names,
                      const std::vector<std::uint8_t>& include, int limit) {
   ValueHealth h;
   std::vector<int> idx, otherIdx;
@@ -162,42 +170,30 @@ ValueHealth healthOf(const Image& img, const Image& other, bool isA, const std::
   return h;
 }
 
-std::string formatPixel(const PixelValue& p) {
-  std::ostringstream s;
-  s << "(" << p.x << ", " << p.y << ", " << p.channel << ")";
-  return s.str();
-}
-
-std::string listPixels(const std::vector<PixelValue>& where, std::int64_t total) {
-  std::string s;
-  for (const PixelValue& p : where) {
-    if (!s.empty()) s += ' ';
-    s += formatPixel(p);
-  }
-  if (total > static_cast<std::int64_t>(where.size())) s += " ...";
-  return s;
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 /// Chooses the coverage source: explicit channel, else alpha, else the first ID channel.
-std::optional<CoverageSource> coverageSource(const Image& a, const Image& b, const ChannelPlan& plan,
-                                             const DiffOptions& opt, std::string& name) {
+std::optional<CoverageSource> coverageSource(const Image& a, const Image& b,
+                                             const ChannelPlan& plan, const DiffOptions& opt,
+                                             std::string& name) {
   CoverageSource s;
   s.backgroundId = opt.backgroundId;
   if (!opt.coverageChannel.empty()) {
     name = opt.coverageChannel;
     s.channelA = requireChannel(a, name, "A");
     s.channelB = requireChannel(b, name, "B");
-    s.isId = isIdLikeChannel(name) ||
-             std::find(plan.id.begin(), plan.id.end(), name) != plan.id.end();
+    s.isId =
+        isIdLikeChannel(name) || std::find(plan.id.begin(), plan.id.end(), name) != plan.id.end();
     return s;
   }
-  if (a.channelIndex("A") >= 0 && b.channelIndex("A") >= 0) {
+  // Alpha tells coverage unless the film is opaque (A = 1 everywhere in both images).
+  const int alphaA = a.channelIndex("A"), alphaB = b.channelIndex("A");
+  bool alphaInformative = alphaA >= 0 && alphaB >= 0;
+  if (alphaInformative && !plan.id.empty()) {
+    alphaInformative = false;
+    for (int y = 0; y < a.height && !alphaInformative; ++y)
+      for (int x = 0; x < a.width && !alphaInformative; ++x)
+        alphaInformative = a.at(x, y, alphaA) != 1.0f || b.at(x, y, alphaB) != 1.0f;
+  }
+  if (alphaInformative) {
     name = "A";
     s.channelA = a.channelIndex("A");
     s.channelB = b.channelIndex("A");
@@ -251,23 +247,34 @@ bool isIdLikeChannel(const std::string& name) {
 
 std::string metricName(DiffMetric metric) {
   switch (metric) {
-    case DiffMetric::Auto: return "auto";
-    case DiffMetric::Pixels: return "pixels";
-    case DiffMetric::Mean: return "mean";
-    case DiffMetric::Rmse: return "rmse";
-    case DiffMetric::Psnr: return "psnr";
-    case DiffMetric::Max: return "max";
-    case DiffMetric::Flip: return "flip";
-    case DiffMetric::Noise: return "noise";
+    case DiffMetric::Auto:
+      return "auto";
+    case DiffMetric::Pixels:
+      return "pixels";
+    case DiffMetric::Mean:
+      return "mean";
+    case DiffMetric::Rmse:
+      return "rmse";
+    case DiffMetric::Psnr:
+      return "psnr";
+    case DiffMetric::Max:
+      return "max";
+    case DiffMetric::Flip:
+      return "flip";
+    case DiffMetric::Noise:
+      return "noise";
   }
   return "?";
 }
 
 std::string verdictName(Verdict verdict) {
   switch (verdict) {
-    case Verdict::Pass: return "PASS";
-    case Verdict::Warn: return "WARNING";
-    case Verdict::Fail: return "FAILURE";
+    case Verdict::Pass:
+      return "PASS";
+    case Verdict::Warn:
+      return "WARNING";
+    case Verdict::Fail:
+      return "FAILURE";
   }
   return "?";
 }
@@ -279,8 +286,8 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
   if (aIn.width != bIn.width || aIn.height != bIn.height) {
     if (!opt.resize) {
       throw ImageMismatchError("resolution differs: A is " + std::to_string(aIn.width) + "x" +
-                               std::to_string(aIn.height) + ", B is " + std::to_string(bIn.width) + "x" +
-                               std::to_string(bIn.height) + " (use --resize to resample B)");
+                               std::to_string(aIn.height) + ", B is " + std::to_string(bIn.width) +
+                               "x" + std::to_string(bIn.height) + " (use --resize to resample B)");
     }
     b = resizeImage(bIn, aIn.width, aIn.height);
     r.resized = true;
@@ -297,20 +304,23 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
   if (opt.mask) {
     const Image& m = *opt.mask;
     if (m.width != a.width || m.height != a.height) {
-      throw ImageMismatchError("mask is " + std::to_string(m.width) + "x" + std::to_string(m.height) +
-                               ", images are " + std::to_string(a.width) + "x" + std::to_string(a.height));
+      throw ImageMismatchError("mask is " + std::to_string(m.width) + "x" +
+                               std::to_string(m.height) + ", images are " +
+                               std::to_string(a.width) + "x" + std::to_string(a.height));
     }
     include.resize(static_cast<std::size_t>(a.width) * a.height);
     for (int y = 0; y < a.height; ++y)
-      for (int x = 0; x < a.width; ++x) include[static_cast<std::size_t>(y) * a.width + x] = m.at(x, y, 0) > 0.5f;
+      for (int x = 0; x < a.width; ++x)
+        include[static_cast<std::size_t>(y) * a.width + x] = m.at(x, y, 0) > 0.5f;
   }
   if (opt.crop) {
     const PixelRect& c = *opt.crop;
     if (c.x < 0 || c.y < 0 || c.width <= 0 || c.height <= 0 || c.x + c.width > a.width ||
         c.y + c.height > a.height) {
       throw ImageMismatchError("--crop " + std::to_string(c.x) + "," + std::to_string(c.y) + "," +
-                               std::to_string(c.width) + "," + std::to_string(c.height) + " is not inside the " +
-                               std::to_string(a.width) + "x" + std::to_string(a.height) + " image");
+                               std::to_string(c.width) + "," + std::to_string(c.height) +
+                               " is not inside the " + std::to_string(a.width) + "x" +
+                               std::to_string(a.height) + " image");
     }
     a = cropImage(a, c);
     b = cropImage(b, c);
@@ -327,7 +337,8 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
   const std::size_t npix = static_cast<std::size_t>(w) * h;
   r.width = w;
   r.height = h;
-  r.pixels = include.empty() ? static_cast<std::int64_t>(npix) : std::count(include.begin(), include.end(), 1);
+  r.pixels = include.empty() ? static_cast<std::int64_t>(npix)
+                             : std::count(include.begin(), include.end(), 1);
   const auto included = [&](std::size_t i) { return include.empty() || include[i] != 0; };
 
   // --- value health ---------------------------------------------------------------
@@ -347,10 +358,11 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
     r.missToHit = pc.missToHit;
     r.classesAvailable = true;
     r.coverageSource = covName;
-  } else if (opt.edge.fail || opt.edge.warn || opt.interior.fail || opt.interior.warn || opt.background.fail ||
-             opt.background.warn || opt.coverageFail) {
-    throw ImageMismatchError("per-class tolerances need a coverage source: no 'A' or ID channel in both images "
-                             "(name one with --coverage-channel)");
+  } else if (opt.edge.fail || opt.edge.warn || opt.interior.fail || opt.interior.warn ||
+             opt.background.fail || opt.background.warn || opt.coverageFail) {
+    throw ImageMismatchError(
+        "per-class tolerances need a coverage source: no 'A' or ID channel in both images "
+        "(name one with --coverage-channel)");
   }
   const ClassTolerance* tol[3] = {&opt.background, &opt.edge, &opt.interior};
   float failT[3], warnT[3];
@@ -392,13 +404,15 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
   std::vector<double> classSum(3, 0.0);
   std::vector<std::int64_t> classVals(3, 0);
   for (int y = 0; y < h; ++y) {
-    double rowSum = 0.0, rowSum2 = 0.0;  // per-row partial sums limit cancellation, as idiff's batches
+    double rowSum = 0.0,
+           rowSum2 = 0.0;  // per-row partial sums limit cancellation, as idiff's batches
     for (int x = 0; x < w; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * w + x;
       if (!included(i)) continue;
       r.comparedMap[i] = 1;
       const int cls = classes.empty() ? -1 : classes[i];
-      r.classMap[i] = classes.empty() ? static_cast<std::uint8_t>(PixelClass::Excluded) : classes[i];
+      r.classMap[i] =
+          classes.empty() ? static_cast<std::uint8_t>(PixelClass::Excluded) : classes[i];
       const float fT = cls >= 0 ? failT[cls] : opt.failThreshold;
       const float wT = cls >= 0 ? warnT[cls] : opt.warnThreshold;
       bool warned = false, failed = false, nonFinite = false, structural = false;
@@ -419,7 +433,8 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
           }
           continue;
         }
-        peak = std::max({peak, static_cast<double>(std::abs(av)), static_cast<double>(std::abs(bv))});
+        peak =
+            std::max({peak, static_cast<double>(std::abs(av)), static_cast<double>(std::abs(bv))});
         const double f = std::abs(static_cast<double>(av) - static_cast<double>(bv));
         rowSum += f;
         rowSum2 += f * f;
@@ -472,9 +487,11 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
     r.meanError = sum / static_cast<double>(nvals);
     r.rmsError = std::sqrt(sum2 / static_cast<double>(nvals));
   }
-  r.psnr = r.rmsError > 0.0 ? 20.0 * std::log10(peak / r.rmsError) : std::numeric_limits<double>::infinity();
+  r.psnr = r.rmsError > 0.0 ? 20.0 * std::log10(peak / r.rmsError)
+                            : std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3 && r.classesAvailable; ++k)
-    r.classes[k].meanError = classVals[k] > 0 ? classSum[k] / static_cast<double>(classVals[k]) : 0.0;
+    r.classes[k].meanError =
+        classVals[k] > 0 ? classSum[k] / static_cast<double>(classVals[k]) : 0.0;
   const double denom = r.pixels > 0 ? static_cast<double>(r.pixels) : 1.0;
   r.warnPercent = 100.0 * static_cast<double>(r.warnPixels) / denom;
   r.failPercent = 100.0 * static_cast<double>(r.failPixels) / denom;
@@ -514,86 +531,14 @@ DiffResult diffImages(const Image& aIn, const Image& bIn, const DiffOptions& opt
   for (const std::string& n : plan.value) {
     const std::string v = "variance." + n;
     if (std::find(plan.variance.begin(), plan.variance.end(), v) != plan.variance.end())
-      noiseChannels.push_back({n, a.channelIndex(n), b.channelIndex(n), a.channelIndex(v), b.channelIndex(v)});
+      noiseChannels.push_back(
+          {n, a.channelIndex(n), b.channelIndex(n), a.channelIndex(v), b.channelIndex(v)});
   }
   r.noise = noiseAwareTest(a, b, noiseChannels, include, opt, r.noiseZMap);
   if (!r.noise.active) r.noiseZMap.clear();
 
-  // --- verdict ------------------------------------------------------------------------
-  DiffMetric metric = opt.metric;
-  if (metric == DiffMetric::Auto) metric = r.noise.active ? DiffMetric::Noise : DiffMetric::Pixels;
-  r.metricUsed = metric;
-  if (metric == DiffMetric::Flip && !r.flip.computed)
-    throw ImageMismatchError("--metric flip: FLIP was not computed: " + r.flip.skippedReason);
-  if (metric == DiffMetric::Noise && !r.noise.active)
-    throw ImageMismatchError("--metric noise needs variance.<channel> in both images (e.g. variance.R)");
-
-  auto& fails = r.failReasons;
-  auto& warns = r.warnReasons;
-  const double allowedFail = opt.failPercent / 100.0 * static_cast<double>(r.pixels);
-  const double allowedWarn = opt.warnPercent / 100.0 * static_cast<double>(r.pixels);
-  const auto gate = [&](const std::string& what, double value, bool higherIsWorse) {
-    const bool failHit = higherIsWorse ? value > opt.failThreshold : value < opt.failThreshold;
-    const bool warnHit = higherIsWorse ? value > opt.warnThreshold : value < opt.warnThreshold;
-    const std::string rel = higherIsWorse ? " > " : " < ";
-    if (failHit)
-      fails.push_back(what + " " + fmt(value) + rel + fmt(opt.failThreshold) + " (--fail)");
-    else if (warnHit)
-      warns.push_back(what + " " + fmt(value) + rel + fmt(opt.warnThreshold) + " (--warn)");
-  };
-  switch (metric) {
-    case DiffMetric::Pixels:
-    case DiffMetric::Auto:
-      if (static_cast<double>(r.failPixels) > allowedFail)
-        fails.push_back(std::to_string(r.failPixels) + " pixels (" + fmt(r.failPercent) + "%) over " +
-                        fmt(opt.failThreshold) + ", allowed " + fmt(opt.failPercent) + "%");
-      if (static_cast<double>(r.warnPixels) > allowedWarn)
-        warns.push_back(std::to_string(r.warnPixels) + " pixels (" + fmt(r.warnPercent) + "%) over " +
-                        fmt(opt.warnThreshold) + ", allowed " + fmt(opt.warnPercent) + "%");
-      break;
-    case DiffMetric::Mean: gate("mean error", r.meanError, true); break;
-    case DiffMetric::Rmse: gate("RMS error", r.rmsError, true); break;
-    case DiffMetric::Psnr: gate("PSNR", r.psnr, false); break;
-    case DiffMetric::Max: gate("max error", r.maxError, true); break;
-    case DiffMetric::Flip: gate("mean FLIP", r.flip.mean, true); break;
-    case DiffMetric::Noise:
-      if (r.noise.rejected)
-        fails.push_back("noise-aware test rejects equal means: p = " + fmt(r.noise.combinedPValue) +
-                        " < alpha = " + fmt(r.noise.alpha));
-      else if (r.noise.combinedPValue < 10.0 * r.noise.alpha)
-        warns.push_back("noise-aware test is borderline: p = " + fmt(r.noise.combinedPValue) + " < 10 alpha");
-      break;
-  }
-  // ID and AOV-finiteness changes count as failing pixels in the pixel metric; for the
-  // others they gate here.
-  if (metric != DiffMetric::Pixels && structuralPixels > 0 && static_cast<double>(structuralPixels) > allowedFail)
-    fails.push_back(std::to_string(structuralPixels) + " pixels with a different ID (" + joinNames(r.idChannels) +
-                    ") or an AOV value finite in one image only");
-  if (r.maxError > opt.hardFail)
-    fails.push_back("max error " + fmt(r.maxError) + " > " + fmt(opt.hardFail) + " (--hardfail)");
-  else if (r.maxError > opt.hardWarn)
-    warns.push_back("max error " + fmt(r.maxError) + " > " + fmt(opt.hardWarn) + " (--hardwarn)");
-  if (opt.coverageFail && r.hitToMiss + r.missToHit > *opt.coverageFail)
-    fails.push_back(std::to_string(r.hitToMiss + r.missToHit) + " pixels changed coverage, allowed " +
-                    std::to_string(*opt.coverageFail) + " (--coverage-fail)");
-  for (const auto* hp : {&r.healthA, &r.healthB}) {
-    const char* which = hp == &r.healthA ? "A" : "B";
-    if (hp->nanCount + hp->infCount > 0) {
-      std::string msg = std::string("image ") + which + " has";
-      if (hp->nanCount) msg.append(" ").append(std::to_string(hp->nanCount)).append(" NaN at ").append(
-          listPixels(hp->nanWhere, hp->nanCount));
-      if (hp->nanCount && hp->infCount) msg.append(" and");
-      if (hp->infCount) msg.append(" ").append(std::to_string(hp->infCount)).append(" Inf at ").append(
-          listPixels(hp->infWhere, hp->infCount));
-      (opt.allowNonFinite ? warns : fails).push_back(msg + (opt.allowNonFinite ? " (allowed)" : ""));
-    }
-    if (hp->negativeCount > 0) {
-      std::string msg = std::string("image ") + which + " has " + std::to_string(hp->negativeCount) +
-                        " negative colour/variance values at " + listPixels(hp->negativeWhere, hp->negativeCount);
-      (opt.allowNegative ? warns : fails).push_back(msg + (opt.allowNegative ? " (allowed)" : ""));
-    }
-  }
-  r.verdict = !fails.empty() ? Verdict::Fail : !warns.empty() ? Verdict::Warn : Verdict::Pass;
+  r.structuralFailPixels = structuralPixels;
+  decideVerdict(r, opt);
   return r;
 }
 

@@ -150,11 +150,20 @@ std::string xmlEscape(const std::string& s) {
   std::string r;
   for (const char c : s) {
     switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      default: r += c;
+      case '&':
+        r += "&amp;";
+        break;
+      case '<':
+        r += "&lt;";
+        break;
+      case '>':
+        r += "&gt;";
+        break;
+      case '"':
+        r += "&quot;";
+        break;
+      default:
+        r += c;
     }
   }
   return r;
@@ -176,11 +185,14 @@ std::string formatDiffReport(const DiffResult& r, const DiffOptions& o, const Di
   s << "  RMS error = " << num(r.rmsError) << "\n";
   s << "  Peak SNR = " << num(r.psnr) << "\n";
   s << "  Max error  = " << num(r.maxError);
-  if (r.maxError != 0.0) s << " @ (" << r.maxX << ", " << r.maxY << ", " << r.maxChannel << ")  values are "
-                           << r.maxA << " vs " << r.maxB;
+  if (r.maxError != 0.0)
+    s << " @ (" << r.maxX << ", " << r.maxY << ", " << r.maxChannel << ")  values are " << r.maxA
+      << " vs " << r.maxB;
   s << "\n";
-  s << "  " << r.warnPixels << " pixels (" << pct(r.warnPercent) << "%) over " << o.warnThreshold << "\n";
-  s << "  " << r.failPixels << " pixels (" << pct(r.failPercent) << "%) over " << o.failThreshold << "\n";
+  s << "  " << r.warnPixels << " pixels (" << pct(r.warnPercent) << "%) over " << o.warnThreshold
+    << "\n";
+  s << "  " << r.failPixels << " pixels (" << pct(r.failPercent) << "%) over " << o.failThreshold
+    << "\n";
   s << "  compared " << r.width << "x" << r.height << ", " << r.pixels << " pixels, channels "
     << (r.channels.empty() ? "(none)" : "");
   for (std::size_t i = 0; i < r.channels.size(); ++i) s << (i ? "," : "") << r.channels[i];
@@ -193,8 +205,8 @@ std::string formatDiffReport(const DiffResult& r, const DiffOptions& o, const Di
   for (const auto* hp : {&r.healthA, &r.healthB}) {
     const char* which = hp == &r.healthA ? "A" : "B";
     if (hp->nanCount || hp->infCount || hp->negativeCount) {
-      s << "  image " << which << ": " << hp->nanCount << " NaN, " << hp->infCount << " Inf, " << hp->negativeCount
-        << " negative values";
+      s << "  image " << which << ": " << hp->nanCount << " NaN, " << hp->infCount << " Inf, "
+        << hp->negativeCount << " negative values";
       if (hp->infAovCount) s << " (and " << hp->infAovCount << " Inf in AOVs, allowed)";
       s << "\n";
       listLines(s, "NaN at", hp->nanWhere);
@@ -202,22 +214,23 @@ std::string formatDiffReport(const DiffResult& r, const DiffOptions& o, const Di
       listLines(s, "negative at", hp->negativeWhere);
     }
   }
-  if (r.nonFiniteChanges) s << "  AOV values finite in one image only: " << r.nonFiniteChanges << "\n";
+  if (r.nonFiniteChanges)
+    s << "  AOV values finite in one image only: " << r.nonFiniteChanges << "\n";
   if (!r.idChannels.empty()) {
     s << "  ID changes: " << r.idMismatchPixels << " pixels\n";
     listLines(s, "at", r.idMismatchWhere);
   }
   if (r.classesAvailable) {
-    s << "  coverage (" << r.coverageSource << "): " << r.hitToMiss << " pixels hit->miss, " << r.missToHit
-      << " miss->hit\n";
+    s << "  coverage (" << r.coverageSource << "): " << r.hitToMiss << " pixels hit->miss, "
+      << r.missToHit << " miss->hit\n";
     for (const ClassStats& c : r.classes)
       s << "    " << c.name << ": " << c.pixels << " pixels, mean " << num(c.meanError) << ", max "
         << num(c.maxError) << ", " << c.failPixels << " over " << c.failThreshold << "\n";
   }
   if (r.flip.computed) {
     s << "  " << (r.flip.hdr ? "HDR-FLIP" : "LDR-FLIP") << " (" << r.flip.pixelsPerDegree
-      << " ppd): mean " << num(r.flip.mean) << ", weighted median " << num(r.flip.weightedMedian) << ", max "
-      << num(r.flip.max) << " @ (" << r.flip.maxX << ", " << r.flip.maxY << ")";
+      << " ppd): mean " << num(r.flip.mean) << ", weighted median " << num(r.flip.weightedMedian)
+      << ", max " << num(r.flip.max) << " @ (" << r.flip.maxX << ", " << r.flip.maxY << ")";
     if (r.flip.hdr)
       s << ", " << r.flip.exposures << " exposures from " << num(r.flip.startExposure) << " to "
         << num(r.flip.stopExposure) << " stops";
@@ -227,10 +240,11 @@ std::string formatDiffReport(const DiffResult& r, const DiffOptions& o, const Di
   }
   if (r.noise.active) {
     const NoiseStats& n = r.noise;
-    s << "  noise-aware test on " << n.tests << " values: max |z| " << num(n.maxAbsZ) << " @ (" << n.maxX << ", "
-      << n.maxY << ", " << n.maxChannel << ") p=" << num(n.extremePValue) << "; " << n.rejections
-      << " rejected at " << n.perTestAlpha << " p=" << num(n.binomialPValue) << "; mean z " << num(n.meanZ)
-      << " p=" << num(n.meanZPValue) << "; combined p=" << num(n.combinedPValue) << " vs alpha " << n.alpha
+    s << "  noise-aware test on " << n.tests << " values: max |z| " << num(n.maxAbsZ) << " @ ("
+      << n.maxX << ", " << n.maxY << ", " << n.maxChannel << ") p=" << num(n.extremePValue) << "; "
+      << n.rejections << " rejected at " << n.perTestAlpha << " p=" << num(n.binomialPValue)
+      << "; mean z " << num(n.meanZ) << " p=" << num(n.meanZPValue)
+      << "; combined p=" << num(n.combinedPValue) << " vs alpha " << n.alpha
       << (n.rejected ? " -> different" : " -> consistent") << "\n";
   }
   s << "  metric: " << metricName(r.metricUsed) << "\n";
@@ -328,6 +342,7 @@ std::string diffJson(const DiffResult& r, const DiffOptions& o, const DiffInputs
   j.value("alpha", r.noise.alpha);
   j.value("tests", r.noise.tests);
   j.value("certainRejections", r.noise.certainRejections);
+  j.value("halfQuantization", r.noise.halfQuantization);
   j.value("maxAbsZ", r.noise.maxAbsZ);
   j.value("maxX", r.noise.maxX);
   j.value("maxY", r.noise.maxY);
@@ -353,11 +368,12 @@ std::string diffJUnit(const DiffResult& r, const DiffOptions& o, const DiffInput
   s << "<testsuites tests=\"1\" failures=\"" << (failed ? 1 : 0) << "\">\n";
   s << "  <testsuite name=\"curvetrace diff\" tests=\"1\" failures=\"" << (failed ? 1 : 0)
     << "\" errors=\"0\" skipped=\"0\">\n";
-  s << "    <testcase classname=\"curvetrace.diff\" name=\"" << xmlEscape(in.b + " vs " + in.a) << "\">\n";
+  s << "    <testcase classname=\"curvetrace.diff\" name=\"" << xmlEscape(in.b + " vs " + in.a)
+    << "\">\n";
   if (failed) {
     const std::string msg = r.failReasons.empty() ? "FAILURE" : r.failReasons.front();
-    s << "      <failure message=\"" << xmlEscape(msg) << "\" type=\"ImageDifference\">" << xmlEscape(report)
-      << "</failure>\n";
+    s << "      <failure message=\"" << xmlEscape(msg) << "\" type=\"ImageDifference\">"
+      << xmlEscape(report) << "</failure>\n";
   }
   s << "      <system-out>" << xmlEscape(report) << "</system-out>\n";
   s << "      <properties>\n";
@@ -409,7 +425,8 @@ void writeTextFileAtomic(const std::string& path, const std::string& text) {
 
 void writeDiffImage(const std::string& path, const DiffResult& r) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   const std::size_t npix = static_cast<std::size_t>(r.width) * r.height;
   Image img;
   img.width = r.width;
@@ -432,7 +449,8 @@ void writeDiffImage(const std::string& path, const DiffResult& r) {
       p[k++] = r.maxAbsMap[i];
       if (!r.flipMap.empty()) p[k++] = r.flipMap[i];
       if (!r.noiseZMap.empty()) p[k++] = r.noiseZMap[i];
-      if (r.classesAvailable) p[k++] = r.classMap[i] == 255 ? -1.0f : static_cast<float>(r.classMap[i]);
+      if (r.classesAvailable)
+        p[k++] = r.classMap[i] == 255 ? -1.0f : static_cast<float>(r.classMap[i]);
     }
     WriteOptions opt;
     opt.halfFloat = false;

@@ -16,13 +16,16 @@ struct DiffInputs {
 };
 
 /// Human-readable summary; starts with idiff's lines ("  Mean error = ...").
-std::string formatDiffReport(const DiffResult& result, const DiffOptions& options, const DiffInputs& inputs);
+std::string formatDiffReport(const DiffResult& result, const DiffOptions& options,
+                             const DiffInputs& inputs);
 
 /// The JSON document written by --json (every statistic and the verdict).
-std::string diffJson(const DiffResult& result, const DiffOptions& options, const DiffInputs& inputs);
+std::string diffJson(const DiffResult& result, const DiffOptions& options,
+                     const DiffInputs& inputs);
 
 /// The JUnit XML written by --junit: one test case, a <failure> on FAILURE.
-std::string diffJUnit(const DiffResult& result, const DiffOptions& options, const DiffInputs& inputs);
+std::string diffJUnit(const DiffResult& result, const DiffOptions& options,
+                      const DiffInputs& inputs);
 
 /// Writes text atomically (temporary file in the same folder, then rename); throws ImageError.
 void writeTextFileAtomic(const std::string& path, const std::string& text);

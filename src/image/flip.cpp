@@ -56,7 +56,8 @@ const Mat3& xyzToRgb() {
 
 Vec3 mul(const Mat3& m, const Vec3& v) {
   Vec3 r{};
-  for (int i = 0; i < 3; ++i) r[i] = static_cast<float>(m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2]);
+  for (int i = 0; i < 3; ++i)
+    r[i] = static_cast<float>(m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2]);
   return r;
 }
 
@@ -236,13 +237,15 @@ Prepared prepare(const std::vector<float>& linearRgb, int w, int h, double ppd) 
   std::array<Plane, 3> opp{Plane(w, h), Plane(w, h), Plane(w, h)};
   Prepared out{std::vector<Vec3>(n), Plane(w, h)};
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 rgb{std::clamp(linearRgb[3 * i], 0.0f, 1.0f), std::clamp(linearRgb[3 * i + 1], 0.0f, 1.0f),
+    const Vec3 rgb{std::clamp(linearRgb[3 * i], 0.0f, 1.0f),
+                   std::clamp(linearRgb[3 * i + 1], 0.0f, 1.0f),
                    std::clamp(linearRgb[3 * i + 2], 0.0f, 1.0f)};
     const Vec3 c = xyzToYcxcz(mul(kRgbToXyz, rgb));
     for (int k = 0; k < 3; ++k) opp[k].v[i] = c[k];
     out.luminance.v[i] = (c[0] + 16.0f) / 116.0f;
   }
-  std::array<Plane, 3> filtered{csfFilter(opp[0], 0, ppd), csfFilter(opp[1], 1, ppd), csfFilter(opp[2], 2, ppd)};
+  std::array<Plane, 3> filtered{csfFilter(opp[0], 0, ppd), csfFilter(opp[1], 1, ppd),
+                                csfFilter(opp[2], 2, ppd)};
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 rgb = mul(xyzToRgb(), ycxczToXyz({filtered[0].v[i], filtered[1].v[i], filtered[2].v[i]}));
     for (float& c : rgb) c = std::clamp(c, 0.0f, 1.0f);
@@ -252,16 +255,20 @@ Prepared prepare(const std::vector<float>& linearRgb, int w, int h, double ppd) 
 }
 
 /// LDR-FLIP of linear RGB inputs in [0,1].
-std::vector<float> flipOfLinear(const std::vector<float>& ref, const std::vector<float>& test, int w, int h,
-                                double ppd) {
+std::vector<float> flipOfLinear(const std::vector<float>& ref, const std::vector<float>& test,
+                                int w, int h, double ppd) {
   const std::size_t n = static_cast<std::size_t>(w) * h;
   const Prepared pr = prepare(ref, w, h, ppd);
   const Prepared pt = prepare(test, w, h, ppd);
   const FeatureKernels k = featureKernels(ppd);
-  const Plane edgeXr = convolve(pr.luminance, k.edge, k.gauss), edgeYr = convolve(pr.luminance, k.gauss, k.edge);
-  const Plane edgeXt = convolve(pt.luminance, k.edge, k.gauss), edgeYt = convolve(pt.luminance, k.gauss, k.edge);
-  const Plane ptXr = convolve(pr.luminance, k.point, k.gauss), ptYr = convolve(pr.luminance, k.gauss, k.point);
-  const Plane ptXt = convolve(pt.luminance, k.point, k.gauss), ptYt = convolve(pt.luminance, k.gauss, k.point);
+  const Plane edgeXr = convolve(pr.luminance, k.edge, k.gauss),
+              edgeYr = convolve(pr.luminance, k.gauss, k.edge);
+  const Plane edgeXt = convolve(pt.luminance, k.edge, k.gauss),
+              edgeYt = convolve(pt.luminance, k.gauss, k.edge);
+  const Plane ptXr = convolve(pr.luminance, k.point, k.gauss),
+              ptYr = convolve(pr.luminance, k.gauss, k.point);
+  const Plane ptXt = convolve(pt.luminance, k.point, k.gauss),
+              ptYt = convolve(pt.luminance, k.gauss, k.point);
 
   const float cmax = maxColorDistance();
   const float knee = kPc * cmax;
@@ -273,9 +280,12 @@ std::vector<float> flipOfLinear(const std::vector<float>& ref, const std::vector
     ec = ec < knee ? ec * kPt / knee : kPt + (ec - knee) / (cmax - knee) * (1.0f - kPt);
     ec = std::min(ec, 1.0f);
     // Feature difference: larger of the edge and point magnitude changes, over sqrt(2), to qf.
-    const float edge = std::abs(std::hypot(edgeXr.v[i], edgeYr.v[i]) - std::hypot(edgeXt.v[i], edgeYt.v[i]));
-    const float point = std::abs(std::hypot(ptXr.v[i], ptYr.v[i]) - std::hypot(ptXt.v[i], ptYt.v[i]));
-    const float ef = std::min(1.0f, std::pow(std::max(edge, point) / std::numbers::sqrt2_v<float>, kQf));
+    const float edge =
+        std::abs(std::hypot(edgeXr.v[i], edgeYr.v[i]) - std::hypot(edgeXt.v[i], edgeYt.v[i]));
+    const float point =
+        std::abs(std::hypot(ptXr.v[i], ptYr.v[i]) - std::hypot(ptXt.v[i], ptYt.v[i]));
+    const float ef =
+        std::min(1.0f, std::pow(std::max(edge, point) / std::numbers::sqrt2_v<float>, kQf));
     // Features amplify the colour error: E = Ec^(1 - Ef).
     out[i] = std::clamp(std::pow(ec, 1.0f - ef), 0.0f, 1.0f);
   }
@@ -284,11 +294,13 @@ std::vector<float> flipOfLinear(const std::vector<float>& ref, const std::vector
 
 // ACES filmic fit (Narkowicz 2016) with its 0.6 pre-exposure folded into the
 // coefficients: tm(x) = (k0 x^2 + k1 x + k2) / (k3 x^2 + k4 x + k5).
-constexpr std::array<double, 6> kAces{0.6 * 0.6 * 2.51, 0.6 * 0.03, 0.0, 0.6 * 0.6 * 2.43, 0.6 * 0.59, 0.14};
+constexpr std::array<double, 6> kAces{0.6 * 0.6 * 2.51, 0.6 * 0.03, 0.0,
+                                      0.6 * 0.6 * 2.43, 0.6 * 0.59, 0.14};
 
 float toneMap(float x) {
   const double v = std::max(0.0f, x);
-  const double r = (kAces[0] * v * v + kAces[1] * v + kAces[2]) / (kAces[3] * v * v + kAces[4] * v + kAces[5]);
+  const double r =
+      (kAces[0] * v * v + kAces[1] * v + kAces[2]) / (kAces[3] * v * v + kAces[4] * v + kAces[5]);
   return static_cast<float>(std::clamp(r, 0.0, 1.0));
 }
 
@@ -301,8 +313,9 @@ double inverseToneMap(double t) {
 
 }  // namespace
 
-std::vector<float> ldrFlip(const std::vector<float>& referenceSrgb, const std::vector<float>& testSrgb, int width,
-                           int height, double pixelsPerDegree) {
+std::vector<float> ldrFlip(const std::vector<float>& referenceSrgb,
+                           const std::vector<float>& testSrgb, int width, int height,
+                           double pixelsPerDegree) {
   const std::size_t n = static_cast<std::size_t>(width) * height * 3;
   CT_CHECK(referenceSrgb.size() == n && testSrgb.size() == n && pixelsPerDegree > 0.0);
   std::vector<float> ref(n), test(n);
@@ -313,16 +326,19 @@ std::vector<float> ldrFlip(const std::vector<float>& referenceSrgb, const std::v
   return flipOfLinear(ref, test, width, height, pixelsPerDegree);
 }
 
-HdrFlipResult hdrFlip(const std::vector<float>& referenceLinear, const std::vector<float>& testLinear, int width,
-                      int height, double pixelsPerDegree) {
+HdrFlipResult hdrFlip(const std::vector<float>& referenceLinear,
+                      const std::vector<float>& testLinear, int width, int height,
+                      double pixelsPerDegree) {
   const std::size_t npix = static_cast<std::size_t>(width) * height;
-  CT_CHECK(referenceLinear.size() == npix * 3 && testLinear.size() == npix * 3 && pixelsPerDegree > 0.0);
+  CT_CHECK(referenceLinear.size() == npix * 3 && testLinear.size() == npix * 3 &&
+           pixelsPerDegree > 0.0);
   // Exposure bracket from the reference luminance: the start exposure maps the brightest
   // pixel, the stop exposure the median, to tm^-1(0.85).
   std::vector<double> lum(npix);
   double lumMax = 0.0;
   for (std::size_t i = 0; i < npix; ++i) {
-    lum[i] = 0.2126 * std::max(0.0f, referenceLinear[3 * i]) + 0.7152 * std::max(0.0f, referenceLinear[3 * i + 1]) +
+    lum[i] = 0.2126 * std::max(0.0f, referenceLinear[3 * i]) +
+             0.7152 * std::max(0.0f, referenceLinear[3 * i + 1]) +
              0.0722 * std::max(0.0f, referenceLinear[3 * i + 2]);
     if (std::isfinite(lum[i])) lumMax = std::max(lumMax, lum[i]);
   }

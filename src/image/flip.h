@@ -14,8 +14,9 @@ inline constexpr double kDefaultPixelsPerDegree = 67.0;
 
 /// LDR-FLIP of two sRGB-encoded RGB images (interleaved, width*height*3, values
 /// clamped to [0,1]). Returns the per-pixel error in [0,1].
-std::vector<float> ldrFlip(const std::vector<float>& referenceSrgb, const std::vector<float>& testSrgb,
-                           int width, int height, double pixelsPerDegree = kDefaultPixelsPerDegree);
+std::vector<float> ldrFlip(const std::vector<float>& referenceSrgb,
+                           const std::vector<float>& testSrgb, int width, int height,
+                           double pixelsPerDegree = kDefaultPixelsPerDegree);
 
 /// HDR-FLIP result: the per-pixel maximum of LDR-FLIP over an exposure bracket.
 struct HdrFlipResult {
@@ -27,15 +28,16 @@ struct HdrFlipResult {
 
 /// HDR-FLIP of two linear (scene-referred) RGB images, interleaved width*height*3. The
 /// exposure range comes from the reference as in the HDR-FLIP paper (ACES tone mapper).
-HdrFlipResult hdrFlip(const std::vector<float>& referenceLinear, const std::vector<float>& testLinear,
-                      int width, int height, double pixelsPerDegree = kDefaultPixelsPerDegree);
+HdrFlipResult hdrFlip(const std::vector<float>& referenceLinear,
+                      const std::vector<float>& testLinear, int width, int height,
+                      double pixelsPerDegree = kDefaultPixelsPerDegree);
 
 /// Pooled FLIP values over the pixels where `include` is nonzero (all when empty).
 struct FlipPool {
   double mean = 0.0;
   double weightedMedian = 0.0;  ///< value below which half of the total error mass lies
   double max = 0.0;
-  int maxIndex = 0;             ///< pixel index of the maximum
+  int maxIndex = 0;  ///< pixel index of the maximum
 };
 
 /// Mean, weighted median and maximum of a FLIP map.

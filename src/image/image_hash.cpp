@@ -22,7 +22,8 @@ void mix(std::uint64_t& h, const void* data, std::size_t bytes) {
 void mixU32(std::uint64_t& h, std::uint32_t v) {
   // Fixed little-endian order, so the hash does not depend on the host.
   const unsigned char b[4] = {static_cast<unsigned char>(v), static_cast<unsigned char>(v >> 8),
-                              static_cast<unsigned char>(v >> 16), static_cast<unsigned char>(v >> 24)};
+                              static_cast<unsigned char>(v >> 16),
+                              static_cast<unsigned char>(v >> 24)};
   mix(h, b, 4);
 }
 

@@ -26,7 +26,8 @@ namespace {
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -82,7 +83,8 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
                      std::to_string(image.height) + ", " + std::to_string(nc) + " channels)");
   }
   if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * nc) {
-    throw ImageError(path + ": pixel buffer holds " + std::to_string(image.pixels.size()) + " values, expected " +
+    throw ImageError(path + ": pixel buffer holds " + std::to_string(image.pixels.size()) +
+                     " values, expected " +
                      std::to_string(static_cast<std::size_t>(image.width) * image.height * nc));
   }
   const std::string ext = lowerExtension(path);
@@ -111,7 +113,8 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
   TempFileGuard guard(temp);
 
   auto out = OIIO::ImageOutput::create(temp.string());
-  if (!out) throw ImageError(path + ": no image writer for extension '" + ext + "': " + oiioError(""));
+  if (!out)
+    throw ImageError(path + ": no image writer for extension '" + ext + "': " + oiioError(""));
   if (!out->open(temp.string(), spec)) {
     throw ImageError(path + ": cannot open for writing: " + oiioError(out->geterror()));
   }
@@ -145,18 +148,21 @@ Image readImage(const std::string& path) {
   image.width = spec.width;
   image.height = spec.height;
   const int nc = spec.nchannels;
-  if (image.width <= 0 || image.height <= 0 || nc <= 0) throw ImageError(path + ": image has no pixels");
+  if (image.width <= 0 || image.height <= 0 || nc <= 0)
+    throw ImageError(path + ": image has no pixels");
   image.channels.resize(nc);
   for (int c = 0; c < nc; ++c) {
-    image.channels[c] = c < static_cast<int>(spec.channelnames.size()) && !spec.channelnames[c].empty()
-                            ? spec.channelnames[c]
-                            : "channel" + std::to_string(c);
+    image.channels[c] =
+        c < static_cast<int>(spec.channelnames.size()) && !spec.channelnames[c].empty()
+            ? spec.channelnames[c]
+            : "channel" + std::to_string(c);
   }
   image.pixels.assign(static_cast<std::size_t>(image.width) * image.height * nc, 0.0f);
   const bool ok = in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, image.pixels.data());
   // Truncated files can report success per scanline but leave an error behind.
   if (!ok || in->has_error()) {
-    throw ImageError(path + ": cannot read pixels (truncated or corrupt file?): " + oiioError(in->geterror()));
+    throw ImageError(
+        path + ": cannot read pixels (truncated or corrupt file?): " + oiioError(in->geterror()));
   }
   in->close();
   return image;

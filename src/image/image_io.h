@@ -19,8 +19,12 @@ struct Image {
   std::vector<float> pixels;          ///< width * height * channels.size()
 
   int channelCount() const { return static_cast<int>(channels.size()); }
-  float& at(int x, int y, int c) { return pixels[(static_cast<std::size_t>(y) * width + x) * channels.size() + c]; }
-  float at(int x, int y, int c) const { return pixels[(static_cast<std::size_t>(y) * width + x) * channels.size() + c]; }
+  float& at(int x, int y, int c) {
+    return pixels[(static_cast<std::size_t>(y) * width + x) * channels.size() + c];
+  }
+  float at(int x, int y, int c) const {
+    return pixels[(static_cast<std::size_t>(y) * width + x) * channels.size() + c];
+  }
   /// Index of a channel by name, -1 if absent.
   int channelIndex(const std::string& name) const;
 };
@@ -33,7 +37,8 @@ class ImageError : public std::runtime_error {
 
 struct WriteOptions {
   bool halfFloat = true;  ///< EXR: half or float pixels
-  /// Extra metadata written as string attributes (EXR header / PNG text), e.g. {"curvetrace:spp","16"}.
+  /// Extra metadata written as string attributes (EXR header / PNG text), e.g.
+  /// {"curvetrace:spp","16"}.
   std::vector<std::pair<std::string, std::string>> metadata;
 };
 

@@ -16,8 +16,9 @@ Image resizeImage(const Image& src, int width, int height) {
   const OIIO::ImageBuf in(spec, const_cast<float*>(src.pixels.data()));
   const OIIO::ROI roi(0, width, 0, height, 0, 1, 0, src.channelCount());
   OIIO::ImageBuf out = OIIO::ImageBufAlgo::resize(in, "", 0.0f, roi);
-  if (out.has_error()) throw ImageError("resize to " + std::to_string(width) + "x" + std::to_string(height) +
-                                        " failed: " + out.geterror());
+  if (out.has_error())
+    throw ImageError("resize to " + std::to_string(width) + "x" + std::to_string(height) +
+                     " failed: " + out.geterror());
   Image r;
   r.width = width;
   r.height = height;
@@ -28,8 +29,8 @@ Image resizeImage(const Image& src, int width, int height) {
 }
 
 Image cropImage(const Image& src, const PixelRect& rect) {
-  CT_CHECK(rect.x >= 0 && rect.y >= 0 && rect.width > 0 && rect.height > 0 && rect.x + rect.width <= src.width &&
-           rect.y + rect.height <= src.height);
+  CT_CHECK(rect.x >= 0 && rect.y >= 0 && rect.width > 0 && rect.height > 0 &&
+           rect.x + rect.width <= src.width && rect.y + rect.height <= src.height);
   Image r;
   r.width = rect.width;
   r.height = rect.height;
@@ -56,7 +57,8 @@ Image selectChannels(const Image& src, const std::vector<std::string>& names) {
   r.pixels.resize(npix * names.size());
   for (std::size_t p = 0; p < npix; ++p)
     for (std::size_t c = 0; c < idx.size(); ++c)
-      r.pixels[p * names.size() + c] = src.pixels[p * src.channels.size() + static_cast<std::size_t>(idx[c])];
+      r.pixels[p * names.size() + c] =
+          src.pixels[p * src.channels.size() + static_cast<std::size_t>(idx[c])];
   return r;
 }
 

@@ -17,7 +17,8 @@ struct Coverage {
 
 Coverage coverageOf(const Image& img, int channel, const CoverageSource& s) {
   const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
-  Coverage c{std::vector<std::uint8_t>(n), std::vector<std::uint8_t>(n), std::vector<float>(n, 0.0f)};
+  Coverage c{std::vector<std::uint8_t>(n), std::vector<std::uint8_t>(n),
+             std::vector<float>(n, 0.0f)};
   for (std::size_t i = 0; i < n; ++i) {
     const float v = img.pixels[i * img.channels.size() + static_cast<std::size_t>(channel)];
     if (s.isId) {

@@ -17,7 +17,7 @@ enum class PixelClass : std::uint8_t { Background = 0, Edge = 1, Interior = 2, E
 struct CoverageSource {
   int channelA = -1;
   int channelB = -1;
-  bool isId = false;           ///< ID channel: hit = value != backgroundId, always full coverage
+  bool isId = false;  ///< ID channel: hit = value != backgroundId, always full coverage
   float backgroundId = -1.0f;
 };
 

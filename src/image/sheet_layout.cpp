@@ -15,14 +15,18 @@ int textBandHeight(int fontSize) { return static_cast<int>(std::lround(1.6 * fon
 SheetLayout layoutSheet(const SheetContent& content, const SheetStyle& style) {
   if (content.rows < 1 || content.columns < 1)
     throw std::invalid_argument("a sheet needs at least one row and one column, got " +
-                                std::to_string(content.rows) + "x" + std::to_string(content.columns));
+                                std::to_string(content.rows) + "x" +
+                                std::to_string(content.columns));
   const std::size_t cellCount = static_cast<std::size_t>(content.rows) * content.columns;
-  if (!content.rowHeaders.empty() && content.rowHeaders.size() != static_cast<std::size_t>(content.rows))
+  if (!content.rowHeaders.empty() &&
+      content.rowHeaders.size() != static_cast<std::size_t>(content.rows))
     throw std::invalid_argument(std::to_string(content.rowHeaders.size()) + " row headers for " +
                                 std::to_string(content.rows) + " rows");
-  if (!content.columnHeaders.empty() && content.columnHeaders.size() != static_cast<std::size_t>(content.columns))
-    throw std::invalid_argument(std::to_string(content.columnHeaders.size()) + " column headers for " +
-                                std::to_string(content.columns) + " columns");
+  if (!content.columnHeaders.empty() &&
+      content.columnHeaders.size() != static_cast<std::size_t>(content.columns))
+    throw std::invalid_argument(std::to_string(content.columnHeaders.size()) +
+                                " column headers for " + std::to_string(content.columns) +
+                                " columns");
   if (!content.captions.empty() && content.captions.size() != cellCount)
     throw std::invalid_argument(std::to_string(content.captions.size()) + " captions for " +
                                 std::to_string(cellCount) + " cells");
@@ -37,7 +41,8 @@ SheetLayout layoutSheet(const SheetContent& content, const SheetStyle& style) {
   int rowHeaderW = 0;
   if (!content.rowHeaders.empty()) {
     const TextStyle ts{style.headerSize, style.textColor, style.font};
-    for (const std::string& h : content.rowHeaders) rowHeaderW = std::max(rowHeaderW, measureText(h, ts).width);
+    for (const std::string& h : content.rowHeaders)
+      rowHeaderW = std::max(rowHeaderW, measureText(h, ts).width);
     rowHeaderW += style.headerSize / 2;  // breathing room before the first column
   }
 
@@ -54,8 +59,8 @@ SheetLayout layoutSheet(const SheetContent& content, const SheetStyle& style) {
   L.columnHeaders.resize(static_cast<std::size_t>(content.columns));
   for (int c = 0; c < content.columns; ++c) {
     const int x = gridLeft + c * (style.cellWidth + style.gap);
-    L.columnHeaders[static_cast<std::size_t>(c)] = headerH > 0 ? PixelRect{x, y, style.cellWidth, headerH}
-                                                               : PixelRect{x, y, 0, 0};
+    L.columnHeaders[static_cast<std::size_t>(c)] =
+        headerH > 0 ? PixelRect{x, y, style.cellWidth, headerH} : PixelRect{x, y, 0, 0};
   }
   if (headerH > 0) y += headerH;  // headers sit right on top of their column
   L.rowHeaders.resize(static_cast<std::size_t>(content.rows));
@@ -65,7 +70,8 @@ SheetLayout layoutSheet(const SheetContent& content, const SheetStyle& style) {
   for (int r = 0; r < content.rows; ++r) {
     const int top = y + r * rowStride;
     L.rowHeaders[static_cast<std::size_t>(r)] =
-        rowHeaderW > 0 ? PixelRect{style.margin, top, rowHeaderW, style.cellHeight} : PixelRect{style.margin, top, 0, 0};
+        rowHeaderW > 0 ? PixelRect{style.margin, top, rowHeaderW, style.cellHeight}
+                       : PixelRect{style.margin, top, 0, 0};
     for (int c = 0; c < content.columns; ++c) {
       const int x = gridLeft + c * (style.cellWidth + style.gap);
       const std::size_t k = static_cast<std::size_t>(r) * content.columns + c;
@@ -89,7 +95,8 @@ void fill(Image& img, const PixelRect& r, const std::array<float, 3>& color) {
 void placeCell(Image& sheet, const PixelRect& rect, const Image& cell, SheetColorSpace space) {
   const int nc = cell.channelCount();
   const int alpha = cell.channelIndex("A");
-  const int ox = rect.x + (rect.width - cell.width) / 2, oy = rect.y + (rect.height - cell.height) / 2;
+  const int ox = rect.x + (rect.width - cell.width) / 2,
+            oy = rect.y + (rect.height - cell.height) / 2;
   for (int y = 0; y < cell.height; ++y) {
     const int sy = oy + y;
     if (sy < rect.y || sy >= rect.y + rect.height || sy < 0 || sy >= sheet.height) continue;
@@ -113,7 +120,8 @@ Image composeSheet(const SheetLayout& layout, const SheetContent& content, const
                    const std::vector<const Image*>& cells, SheetColorSpace space) {
   auto convert = [space](const std::array<float, 3>& c) {
     if (space == SheetColorSpace::Display) return c;
-    return std::array<float, 3>{srgbToLinearValue(c[0]), srgbToLinearValue(c[1]), srgbToLinearValue(c[2])};
+    return std::array<float, 3>{srgbToLinearValue(c[0]), srgbToLinearValue(c[1]),
+                                srgbToLinearValue(c[2])};
   };
   const std::array<float, 3> background = convert(style.background);
   Image sheet;
@@ -127,12 +135,14 @@ Image composeSheet(const SheetLayout& layout, const SheetContent& content, const
     if (cells[k] != nullptr) placeCell(sheet, layout.cells[k], *cells[k], space);
 
   TextStyle text{style.headerSize, convert(style.textColor), style.font};
-  auto centre = [](const PixelRect& r) { return std::pair<int, int>{r.x + r.width / 2, r.y + r.height / 2}; };
+  auto centre = [](const PixelRect& r) {
+    return std::pair<int, int>{r.x + r.width / 2, r.y + r.height / 2};
+  };
   if (!content.title.empty()) {
     TextStyle ts = text;
     ts.size = style.titleSize;
-    drawText(sheet, layout.title.x, layout.title.y + layout.title.height / 2, content.title, ts, TextAlignX::Left,
-             TextAlignY::Center);
+    drawText(sheet, layout.title.x, layout.title.y + layout.title.height / 2, content.title, ts,
+             TextAlignX::Left, TextAlignY::Center);
   }
   for (std::size_t c = 0; c < content.columnHeaders.size(); ++c) {
     const auto [x, y] = centre(layout.columnHeaders[c]);

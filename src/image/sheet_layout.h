@@ -52,9 +52,11 @@ struct SheetLayout {
   std::vector<PixelRect> columnHeaders;  ///< one per column (zero-sized without headers)
   std::vector<PixelRect> rowHeaders;     ///< one per row (zero-sized without headers)
   std::vector<PixelRect> cells;          ///< row-major
-  std::vector<PixelRect> captions;       ///< row-major, below each cell (zero-sized without captions)
+  std::vector<PixelRect> captions;  ///< row-major, below each cell (zero-sized without captions)
   int columns = 1;
-  const PixelRect& cell(int row, int column) const { return cells[static_cast<std::size_t>(row * columns + column)]; }
+  const PixelRect& cell(int row, int column) const {
+    return cells[static_cast<std::size_t>(row * columns + column)];
+  }
 };
 
 /// Height of a band holding one line of text of the given font size.

@@ -51,7 +51,8 @@ double regularizedIncompleteBeta(double a, double b, double x) {
   if (x >= 1.0) return 1.0;
   const double logFront =
       std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
-  // The fraction converges fast on one side of the mean; use I_x(a,b) = 1 - I_{1-x}(b,a) on the other.
+  // The fraction converges fast on one side of the mean; use I_x(a,b) = 1 - I_{1-x}(b,a) on the
+  // other.
   if (x < (a + 1.0) / (a + b + 2.0)) return std::exp(logFront) * betaContinuedFraction(a, b, x) / a;
   return 1.0 - std::exp(logFront) * betaContinuedFraction(b, a, 1.0 - x) / b;
 }

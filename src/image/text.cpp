@@ -20,7 +20,8 @@ std::string resolveFont(const TextStyle& style) {
   const std::string font = style.font.empty() ? std::string(kDefaultFontPath) : style.font;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(font, ec))
-    throw ImageError("font not found: " + font + (style.font.empty() ? " (install fonts-dejavu-core)" : ""));
+    throw ImageError("font not found: " + font +
+                     (style.font.empty() ? " (install fonts-dejavu-core)" : ""));
   return font;
 }
 
@@ -51,12 +52,14 @@ std::string asciiOnly(const std::string& text) {
 
 OIIO::ROI inkBox(const std::string& text, int size, const std::string& font) {
   const OIIO::ROI box = OIIO::ImageBufAlgo::text_size(text, size, font);
-  if (!box.defined()) throw ImageError("cannot measure text with font " + font + ": " + OIIO::geterror());
+  if (!box.defined())
+    throw ImageError("cannot measure text with font " + font + ": " + OIIO::geterror());
   return box;
 }
 
 /// Splits into normal and subscript runs and places them along the baseline.
-std::vector<Run> layoutRuns(const std::string& raw, const TextStyle& style, const std::string& font) {
+std::vector<Run> layoutRuns(const std::string& raw, const TextStyle& style,
+                            const std::string& font) {
   const std::string text = asciiOnly(raw);
   std::vector<std::pair<std::string, bool>> parts;  // (text, subscript)
   if (!style.subscripts) {
@@ -124,8 +127,8 @@ PixelRect measureText(const std::string& text, const TextStyle& style) {
   return {box.xbegin, box.ybegin, box.width(), box.height()};
 }
 
-void drawText(Image& image, int x, int y, const std::string& text, const TextStyle& style, TextAlignX alignX,
-              TextAlignY alignY) {
+void drawText(Image& image, int x, int y, const std::string& text, const TextStyle& style,
+              TextAlignX alignX, TextAlignY alignY) {
   if (text.empty() || image.width <= 0 || image.height <= 0) return;
   const std::string font = resolveFont(style);
   const std::vector<Run> runs = layoutRuns(text, style, font);
@@ -151,10 +154,18 @@ void drawText(Image& image, int x, int y, const std::string& text, const TextSty
   if (alignX == TextAlignX::Right) left = x - box.width();
   int top = y;
   switch (alignY) {
-    case TextAlignY::Top: top = y; break;
-    case TextAlignY::Center: top = y - box.height() / 2; break;
-    case TextAlignY::Bottom: top = y - box.height(); break;
-    case TextAlignY::Baseline: top = y + box.ybegin; break;
+    case TextAlignY::Top:
+      top = y;
+      break;
+    case TextAlignY::Center:
+      top = y - box.height() / 2;
+      break;
+    case TextAlignY::Bottom:
+      top = y - box.height();
+      break;
+    case TextAlignY::Baseline:
+      top = y + box.ybegin;
+      break;
   }
   left -= kPad;
   top -= kPad;

@@ -23,9 +23,9 @@ enum class TextAlignX { Left, Center, Right };
 enum class TextAlignY { Top, Center, Bottom, Baseline };
 
 struct TextStyle {
-  int size = 16;                              ///< nominal font height in pixels
+  int size = 16;                                 ///< nominal font height in pixels
   std::array<float, 3> color{0.0f, 0.0f, 0.0f};  ///< in the image's own colour space
-  std::string font;                           ///< .ttf path; empty = kDefaultFontPath
+  std::string font;                              ///< .ttf path; empty = kDefaultFontPath
   /// "_x" and "_{xy}" draw x / xy as a subscript (0.7 x size, lowered by 0.25 x size).
   bool subscripts = false;
 };
@@ -37,8 +37,8 @@ std::string resolveFont(const TextStyle& style);
 /// baseline, y down). ImageError when the font cannot be loaded.
 PixelRect measureText(const std::string& text, const TextStyle& style);
 
-/// Draws `text` (ASCII; see above) "over" the image's colour channels (the first three; a channel named
-/// "A" is raised to the text's coverage) with (x, y) the anchor point chosen by the
+/// Draws `text` (ASCII; see above) "over" the image's colour channels (the first three; a channel
+/// named "A" is raised to the text's coverage) with (x, y) the anchor point chosen by the
 /// alignment. Text outside the image is clipped. ImageError when the font cannot be loaded.
 void drawText(Image& image, int x, int y, const std::string& text, const TextStyle& style,
               TextAlignX alignX = TextAlignX::Left, TextAlignY alignY = TextAlignY::Baseline);

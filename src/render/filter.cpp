@@ -75,8 +75,10 @@ glm::vec2 PixelFilter2D::sample(glm::vec2 u, float& weight) const {
   }
   // Per axis: find the bin whose cdf interval holds u, place x linearly inside it.
   const auto sampleAxis = [this](float ui) {
-    int i = m_guide[std::min(static_cast<int>(ui * kGuideSize), kGuideSize - 1)];
-    while (i < kTableSize - 1 && m_cdf[i + 1] <= ui) ++i;
+    // The bin lies between the guide entries of this level and the next: a short binary search.
+    const int j = std::min(static_cast<int>(ui * kGuideSize), kGuideSize - 1);
+    const auto first = m_cdf.begin() + m_guide[j] + 1, last = m_cdf.begin() + m_guide[j + 1] + 1;
+    const int i = std::min(static_cast<int>(std::upper_bound(first, last, ui) - m_cdf.begin()) - 1, kTableSize - 1);
     const float lo = m_cdf[i], width = m_cdf[i + 1] - lo;
     const float frac = width > 0.0f ? std::clamp((ui - lo) / width, 0.0f, 1.0f) : 0.5f;
     return ((static_cast<float>(i) + frac) / kTableSize * 2.0f - 1.0f) * m_radius;

@@ -6,7 +6,7 @@
 //          scattering events; Russian roulette from the fourth vertex on.
 //          Caustic clamp: once a path has scattered off a diffuse or plastic
 //          surface, each later contribution is scaled down to a largest colour
-//          component of at most 10. This removes the fireflies of caustic paths
+//          component of at most 3. This removes the fireflies of caustic paths
 //          (diffuse -> glossy metal -> small bright light) at the cost of a little
 //          missing energy in caustics; direct light and reflections seen
 //          directly in metals are never clamped.

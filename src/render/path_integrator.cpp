@@ -17,7 +17,7 @@ float maxComponent(const glm::vec3& v) { return std::max(v.x, std::max(v.y, v.z)
 
 /// Largest colour component a single contribution may have once the path has
 /// scattered off a diffuse or plastic surface (see integrator.h).
-constexpr float kCausticClamp = 10.0f;
+constexpr float kCausticClamp = 3.0f;
 
 glm::vec3 clampContribution(const glm::vec3& c, bool clamp) {
   if (!clamp) return c;

@@ -24,7 +24,8 @@
 namespace ct {
 
 const std::vector<std::string>& basisPlotTypeNames() {
-  static const std::vector<std::string> names = {"lagrange", "bezier", "hermite", "bspline", "catmull_rom"};
+  static const std::vector<std::string> names = {"lagrange", "bezier", "hermite", "bspline",
+                                                 "catmull_rom"};
   return names;
 }
 
@@ -32,11 +33,13 @@ BasisPlotType parseBasisPlotType(std::string_view name) {
   const auto& names = basisPlotTypeNames();
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return static_cast<BasisPlotType>(i);
-  throw std::invalid_argument("unknown basis `" + std::string(name) + "`" + didYouMean(name, names) +
-                              " (one of " + quotedList(names) + ")");
+  throw std::invalid_argument("unknown basis `" + std::string(name) + "`" +
+                              didYouMean(name, names) + " (one of " + quotedList(names) + ")");
 }
 
-std::string basisPlotTypeName(BasisPlotType type) { return basisPlotTypeNames()[static_cast<std::size_t>(type)]; }
+std::string basisPlotTypeName(BasisPlotType type) {
+  return basisPlotTypeNames()[static_cast<std::size_t>(type)];
+}
 
 void checkBasisPlotDegree(BasisPlotType type, int degree) {
   const std::string name = basisPlotTypeName(type);
@@ -45,12 +48,14 @@ void checkBasisPlotDegree(BasisPlotType type, int degree) {
     case BasisPlotType::Bezier:
       if (degree < 1 || degree > kMaxPlotDegree)
         throw std::invalid_argument("a " + name + " basis plot takes a degree from 1 to " +
-                                    std::to_string(kMaxPlotDegree) + ", got " + std::to_string(degree));
+                                    std::to_string(kMaxPlotDegree) + ", got " +
+                                    std::to_string(degree));
       return;
     case BasisPlotType::BSpline:
       if (degree < 1 || degree > 5)
-        throw std::invalid_argument("a uniform B-spline basis plot takes a degree from 1 to 5, got " +
-                                    std::to_string(degree));
+        throw std::invalid_argument(
+            "a uniform B-spline basis plot takes a degree from 1 to 5, got " +
+            std::to_string(degree));
       return;
     case BasisPlotType::Hermite:
     case BasisPlotType::CatmullRom:
@@ -68,7 +73,8 @@ CubicBasis cubicBasis(BasisPlotType type) {
   return type == BasisPlotType::Hermite ? CubicBasis::Hermite : CubicBasis::CatmullRom;
 }
 
-/// b_i(t) = sum_k M[i][k] t^k, so the curve (t, b_i(t)) has coefficient columns (delta_k1, M[i][k]).
+/// b_i(t) = sum_k M[i][k] t^k, so the curve (t, b_i(t)) has coefficient columns (delta_k1,
+/// M[i][k]).
 std::unique_ptr<Curve> cubicBlendingCurve(CubicBasis basis, int i) {
   const Matrix4 m = basisMatrix(basis);
   std::vector<Vec3> columns(4, Vec3(0.0));
@@ -98,7 +104,8 @@ std::vector<std::unique_ptr<Curve>> blendingFunctionCurves(BasisPlotType type, i
       // Linear precision of the Bernstein basis: sum_j (j/n) B_j^n(t) = t.
       for (int i = 0; i <= n; ++i) {
         std::vector<Vec3> points(n + 1);
-        for (int j = 0; j <= n; ++j) points[j] = Vec3(static_cast<double>(j) / n, i == j ? 1.0 : 0.0, 0.0);
+        for (int j = 0; j <= n; ++j)
+          points[j] = Vec3(static_cast<double>(j) / n, i == j ? 1.0 : 0.0, 0.0);
         curves.push_back(makeBezier(std::move(points)));
       }
       break;
@@ -109,7 +116,8 @@ std::vector<std::unique_ptr<Curve>> blendingFunctionCurves(BasisPlotType type, i
     case BasisPlotType::BSpline: {
       // One knot span: n + 1 control points, uniform knots, domain [0, 1]. A B-spline
       // with control points at the Greville abscissae reproduces x(t) = t.
-      const std::vector<double> knots = makeKnots(KnotKind::Uniform, static_cast<std::size_t>(n) + 1, n);
+      const std::vector<double> knots =
+          makeKnots(KnotKind::Uniform, static_cast<std::size_t>(n) + 1, n);
       const BSplineCurve probe(std::vector<Vec3>(n + 1, Vec3(0.0)), n, knots);
       const std::vector<double> greville = probe.controlParams();
       for (int i = 0; i <= n; ++i) {
@@ -171,11 +179,16 @@ double niceStep(double range, double maxIntervals) {
 std::string plotTitle(BasisPlotType type, int n) {
   const std::string deg = std::to_string(n);
   switch (type) {
-    case BasisPlotType::Lagrange: return "Lagrange basis, n = " + deg + ", nodes j/" + deg;
-    case BasisPlotType::Bezier: return "Bernstein basis, n = " + deg;
-    case BasisPlotType::Hermite: return "Hermite basis (p0, p1, s0, s1)";
-    case BasisPlotType::BSpline: return "Uniform B-spline basis, degree " + deg;
-    case BasisPlotType::CatmullRom: return "Catmull-Rom basis";
+    case BasisPlotType::Lagrange:
+      return "Lagrange basis, n = " + deg + ", nodes j/" + deg;
+    case BasisPlotType::Bezier:
+      return "Bernstein basis, n = " + deg;
+    case BasisPlotType::Hermite:
+      return "Hermite basis (p0, p1, s0, s1)";
+    case BasisPlotType::BSpline:
+      return "Uniform B-spline basis, degree " + deg;
+    case BasisPlotType::CatmullRom:
+      return "Catmull-Rom basis";
   }
   return {};
 }
@@ -213,9 +226,9 @@ int addMaterial(SceneDesc& scene, MaterialDesc m) {
 
 BasisPlot makeBasisPlot(const BasisPlotOptions& o) {
   checkBasisPlotDegree(o.type, o.degree);
-  if (o.width < 32 || o.height < 32)
-    throw std::invalid_argument("a basis plot needs at least 32x32 pixels, got " + std::to_string(o.width) + "x" +
-                                std::to_string(o.height));
+  if (o.width < 16 || o.height < 16)
+    throw std::invalid_argument("a basis plot needs at least 16x16 pixels, got " +
+                                std::to_string(o.width) + "x" + std::to_string(o.height));
   if (o.spp < 1) throw std::invalid_argument("spp must be positive, got " + std::to_string(o.spp));
   std::vector<std::unique_ptr<Curve>> functions = blendingFunctionCurves(o.type, o.degree);
 
@@ -307,29 +320,32 @@ BasisPlot makeBasisPlot(const BasisPlotOptions& o) {
     const double t = k * tStep, px = plot.pixelX(t);
     if (k > 0) b.line(px, y0, px, y1, -0.3, gridR, gridMat);
     b.line(px, y0, px, y0 + tick, -0.2, axisR, axisMat);
-    label(px, y0 + tick + 0.2 * fs, tickText(t), PlotLabel::AlignX::Center, PlotLabel::AlignY::Top, textColor,
-          0.9 * fs);
+    label(px, y0 + tick + 0.2 * fs, tickText(t), PlotLabel::AlignX::Center, PlotLabel::AlignY::Top,
+          textColor, 0.9 * fs);
   }
   const int vTicks = static_cast<int>(std::lround((plot.valueMax - plot.valueMin) / step));
   for (int k = 0; k <= vTicks; ++k) {
     const double v = plot.valueMin + k * step, py = plot.pixelY(v);
     const bool zero = std::abs(v) < 1e-9 * step;
-    if (k > 0) b.line(x0, py, x1, py, zero ? -0.2 : -0.3, zero ? axisR : gridR, zero ? axisMat : gridMat);
+    if (k > 0)
+      b.line(x0, py, x1, py, zero ? -0.2 : -0.3, zero ? axisR : gridR, zero ? axisMat : gridMat);
     b.line(x0 - tick, py, x0, py, -0.2, axisR, axisMat);
-    label(x0 - tick - 0.25 * fs, py, tickText(v), PlotLabel::AlignX::Right, PlotLabel::AlignY::Center, textColor,
-          0.9 * fs);
+    label(x0 - tick - 0.25 * fs, py, tickText(v), PlotLabel::AlignX::Right,
+          PlotLabel::AlignY::Center, textColor, 0.9 * fs);
   }
   b.line(x0, y0, x1, y0, -0.2, axisR, axisMat);  // frame: bottom and left axes
   b.line(x0, y0, x0, y1, -0.2, axisR, axisMat);
-  if (o.title) label(x0, 0.35 * fs, plotTitle(o.type, o.degree), PlotLabel::AlignX::Left, PlotLabel::AlignY::Top,
-                     textColor, fs);
+  if (o.title)
+    label(x0, 0.35 * fs, plotTitle(o.type, o.degree), PlotLabel::AlignX::Left,
+          PlotLabel::AlignY::Top, textColor, fs);
 
   // The functions, mapped from (t, value) to world space by one affine map per plot.
   Affine toWorld;
   toWorld.linear = glm::dmat3(1.0);
   toWorld.linear[0][0] = pw / h;
   toWorld.linear[1][1] = ph / (plot.valueMax - plot.valueMin) / h;
-  toWorld.offset = Vec3(left / h, 1.0 - plot.m_bottom / h - plot.valueMin * toWorld.linear[1][1], 0.0);
+  toWorld.offset =
+      Vec3(left / h, 1.0 - plot.m_bottom / h - plot.valueMin * toWorld.linear[1][1], 0.0);
   const double range = plot.valueMax - plot.valueMin;
   for (std::size_t i = 0; i < functions.size(); ++i) {
     const int idx = static_cast<int>(i);
@@ -353,8 +369,8 @@ BasisPlot makeBasisPlot(const BasisPlotOptions& o) {
     const double v = above ? valMax[i] : valMin[i];
     const double lx = std::clamp(plot.pixelX(t), x0 + 0.7 * fs, x1 - 0.7 * fs);
     const double ly = plot.pixelY(v) + (above ? -1.0 : 1.0) * (funcR + 0.25 * fs);
-    label(lx, ly, functionName(idx), PlotLabel::AlignX::Center, above ? PlotLabel::AlignY::Bottom : PlotLabel::AlignY::Top,
-          functionColor(idx) * 0.8, fs);
+    label(lx, ly, functionName(idx), PlotLabel::AlignX::Center,
+          above ? PlotLabel::AlignY::Bottom : PlotLabel::AlignY::Top, functionColor(idx) * 0.8, fs);
   }
   return plot;
 }

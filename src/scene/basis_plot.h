@@ -49,8 +49,8 @@ std::vector<std::unique_ptr<Curve>> blendingFunctionCurves(BasisPlotType type, i
 struct PlotLabel {
   enum class AlignX { Left, Center, Right };
   enum class AlignY { Top, Center, Bottom };
-  double x = 0.0;  ///< pixels from the left edge
-  double y = 0.0;  ///< pixels from the top edge
+  double x = 0.0;    ///< pixels from the left edge
+  double y = 0.0;    ///< pixels from the top edge
   std::string text;  ///< ASCII; "_x" / "_{xy}" mark a subscript (b_{0})
   Vec3 color{0.0};   ///< display (sRGB) colour in [0, 1]
   int size = 12;     ///< font size in pixels
@@ -86,7 +86,7 @@ struct BasisPlot {
 
 /// The plot scene: white background, grid/axes/ticks as emissive tubes, functions as
 /// lit diffuse tubes in distinct colours, orthographic camera spanning the image.
-/// std::invalid_argument for a bad degree (checkBasisPlotDegree) or a size under 32x32.
+/// std::invalid_argument for a bad degree (checkBasisPlotDegree) or a size under 16x16.
 BasisPlot makeBasisPlot(const BasisPlotOptions& options);
 
 }  // namespace ct

@@ -21,7 +21,8 @@ std::string manifestToJson(const BatchManifest& m) {
   Json entries = Json::array();
   for (const ManifestEntry& e : m.entries) {
     Json outputs = Json::array();
-    for (const ManifestOutput& o : e.outputs) outputs.push_back(Json{{"file", o.file}, {"hash", o.hash}});
+    for (const ManifestOutput& o : e.outputs)
+      outputs.push_back(Json{{"file", o.file}, {"hash", o.hash}});
     Json j = Json::object();
     j["input"] = e.input;
     j["kind"] = e.kind;
@@ -41,7 +42,8 @@ std::string manifestToJson(const BatchManifest& m) {
 BatchManifest parseManifest(const std::string& text, const std::string& path) {
   const json::Document doc(text, path);
   const Node root(doc, doc.root(), "");
-  const ObjectReader r(root, {"curvetrace_version", "shard", "options", "entries"}, "a batch manifest");
+  const ObjectReader r(root, {"curvetrace_version", "shard", "options", "entries"},
+                       "a batch manifest");
   BatchManifest m;
   m.version = r.string("curvetrace_version", "");
   m.options = r.string("options", "");
@@ -54,7 +56,8 @@ BatchManifest parseManifest(const std::string& text, const std::string& path) {
   entries.requireArray();
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const ObjectReader er(entries.at(i),
-                          {"input", "kind", "status", "outputs", "dependencies", "options", "seconds", "finished", "error"},
+                          {"input", "kind", "status", "outputs", "dependencies", "options",
+                           "seconds", "finished", "error"},
                           "a manifest entry");
     ManifestEntry e;
     e.input = er.require("input").string();

@@ -23,11 +23,12 @@ struct ManifestOutput {
 };
 
 struct ManifestEntry {
-  std::string input;  ///< as rendered (normalised path)
-  std::string kind;   ///< "scene" or "sheet"
+  std::string input;   ///< as rendered (normalised path)
+  std::string kind;    ///< "scene" or "sheet"
   std::string status;  ///< "rendered", "up-to-date" (skipped by --resume) or "failed"
   std::vector<ManifestOutput> outputs;
-  std::vector<std::string> dependencies;  ///< files the outputs were made from (input, a sheet's base)
+  std::vector<std::string>
+      dependencies;      ///< files the outputs were made from (input, a sheet's base)
   std::string options;   ///< the options key the outputs were made with
   double seconds = 0.0;  ///< wall time of the render (of the original render when up to date)
   std::string finished;  ///< UTC time the outputs were finished, ISO 8601

@@ -19,8 +19,8 @@ long long parseWhole(const std::string& s, long long lo, long long hi, const std
   if (s.empty() || *end != '\0' || errno == ERANGE || s.find_first_of(" \t+") != std::string::npos)
     throw std::invalid_argument(what + ": `" + s + "` is not a whole number");
   if (v < lo || v > hi)
-    throw std::invalid_argument(what + ": " + s + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                                "]");
+    throw std::invalid_argument(what + ": " + s + " is outside [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "]");
   return v;
 }
 
@@ -35,12 +35,14 @@ ShardSpec parseShardSpec(const std::string& text) {
   const long long count = parseWhole(text.substr(slash + 1), 1, kMaxShards, "--shard count");
   const long long index = parseWhole(text.substr(0, slash), 0, kMaxShards, "--shard index");
   if (index >= count)
-    throw std::invalid_argument("--shard " + text + ": the index is 0-based and must be below the count " +
+    throw std::invalid_argument("--shard " + text +
+                                ": the index is 0-based and must be below the count " +
                                 std::to_string(count));
   return {static_cast<int>(index), static_cast<int>(count)};
 }
 
-std::optional<ShardSpec> shardFromEnvironment(const std::function<const char*(const char*)>& lookup) {
+std::optional<ShardSpec> shardFromEnvironment(
+    const std::function<const char*(const char*)>& lookup) {
   auto get = [&lookup](const char* name) -> std::optional<std::string> {
     const char* v = lookup(name);
     if (v == nullptr || *v == '\0') return std::nullopt;
@@ -48,30 +50,35 @@ std::optional<ShardSpec> shardFromEnvironment(const std::function<const char*(co
   };
   if (auto id = get("SLURM_ARRAY_TASK_ID")) {
     const auto countText = get("SLURM_ARRAY_TASK_COUNT");
-    if (!countText) throw std::invalid_argument("SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_COUNT is not");
+    if (!countText)
+      throw std::invalid_argument("SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_COUNT is not");
     const long long count = parseWhole(*countText, 1, kMaxShards, "SLURM_ARRAY_TASK_COUNT");
-    const long long task = parseWhole(*id, 0, std::numeric_limits<int>::max(), "SLURM_ARRAY_TASK_ID");
-    const long long min = get("SLURM_ARRAY_TASK_MIN")
-                              ? parseWhole(*get("SLURM_ARRAY_TASK_MIN"), 0, task, "SLURM_ARRAY_TASK_MIN")
-                              : 0;
-    const long long step = get("SLURM_ARRAY_TASK_STEP")
-                               ? parseWhole(*get("SLURM_ARRAY_TASK_STEP"), 1, kMaxShards, "SLURM_ARRAY_TASK_STEP")
-                               : 1;
+    const long long task =
+        parseWhole(*id, 0, std::numeric_limits<int>::max(), "SLURM_ARRAY_TASK_ID");
+    const long long min = get("SLURM_ARRAY_TASK_MIN") ? parseWhole(*get("SLURM_ARRAY_TASK_MIN"), 0,
+                                                                   task, "SLURM_ARRAY_TASK_MIN")
+                                                      : 0;
+    const long long step =
+        get("SLURM_ARRAY_TASK_STEP")
+            ? parseWhole(*get("SLURM_ARRAY_TASK_STEP"), 1, kMaxShards, "SLURM_ARRAY_TASK_STEP")
+            : 1;
     if ((task - min) % step != 0)
       throw std::invalid_argument("SLURM_ARRAY_TASK_ID " + *id + " is not on the array's step " +
                                   std::to_string(step) + " from " + std::to_string(min));
     const long long index = (task - min) / step;
     if (index >= count)
-      throw std::invalid_argument("SLURM_ARRAY_TASK_ID " + *id + " gives shard " + std::to_string(index) +
-                                  ", but SLURM_ARRAY_TASK_COUNT is " + *countText +
-                                  " (use a contiguous array such as --array=0-" + std::to_string(count - 1) + ")");
+      throw std::invalid_argument("SLURM_ARRAY_TASK_ID " + *id + " gives shard " +
+                                  std::to_string(index) + ", but SLURM_ARRAY_TASK_COUNT is " +
+                                  *countText + " (use a contiguous array such as --array=0-" +
+                                  std::to_string(count - 1) + ")");
     return ShardSpec{static_cast<int>(index), static_cast<int>(count)};
   }
   if (auto index = get("JOB_COMPLETION_INDEX")) {
     const auto countText = get("CURVETRACE_SHARD_COUNT");
     if (!countText)
       throw std::invalid_argument(
-          "JOB_COMPLETION_INDEX is set but CURVETRACE_SHARD_COUNT is not (set it to the Job's completions)");
+          "JOB_COMPLETION_INDEX is set but CURVETRACE_SHARD_COUNT is not (set it to the Job's "
+          "completions)");
     const long long count = parseWhole(*countText, 1, kMaxShards, "CURVETRACE_SHARD_COUNT");
     const long long i = parseWhole(*index, 0, count - 1, "JOB_COMPLETION_INDEX");
     return ShardSpec{static_cast<int>(i), static_cast<int>(count)};
@@ -89,7 +96,8 @@ std::vector<std::string> canonicalInputOrder(std::vector<std::string> inputs) {
 
 std::vector<std::size_t> shardPositions(std::size_t count, const ShardSpec& shard) {
   std::vector<std::size_t> out;
-  for (std::size_t k = static_cast<std::size_t>(shard.index); k < count; k += static_cast<std::size_t>(shard.count))
+  for (std::size_t k = static_cast<std::size_t>(shard.index); k < count;
+       k += static_cast<std::size_t>(shard.count))
     out.push_back(k);
   return out;
 }

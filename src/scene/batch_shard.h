@@ -28,7 +28,8 @@ ShardSpec parseShardSpec(const std::string& text);
 /// - Kubernetes Indexed Jobs: index JOB_COMPLETION_INDEX, count CURVETRACE_SHARD_COUNT
 ///   (Kubernetes does not export the completion count; the manifest sets it).
 /// nullopt when neither is set; std::invalid_argument naming the variable when a value is bad.
-std::optional<ShardSpec> shardFromEnvironment(const std::function<const char*(const char*)>& lookup);
+std::optional<ShardSpec> shardFromEnvironment(
+    const std::function<const char*(const char*)>& lookup);
 
 /// The inputs lexically normalised, sorted and without duplicates: the order every shard agrees on.
 std::vector<std::string> canonicalInputOrder(std::vector<std::string> inputs);

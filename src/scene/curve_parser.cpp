@@ -47,9 +47,9 @@ constexpr std::size_t kMaxPoints = 1'000'000;  ///< per curve; fails before larg
 constexpr std::int64_t kMaxDegree = 64;        ///< single-piece Bezier, Lagrange, polynomial
 constexpr std::size_t kMaxVelocityArrows = 10'000;
 
-const std::vector<std::string> kCommonKeys = {
-    "type",    "name",     "shape", "radius",         "material",  "overlay",
-    "end_caps", "up",      "polyline_style", "tolerance", "transform"};
+const std::vector<std::string> kCommonKeys = {"type",           "name",      "shape",    "radius",
+                                              "material",       "overlay",   "end_caps", "up",
+                                              "polyline_style", "tolerance", "transform"};
 
 std::string num(double v) {
   std::ostringstream s;
@@ -58,7 +58,9 @@ std::string num(double v) {
   return s.str();
 }
 
-std::vector<Vec3> readPoints(const ObjectReader& r) { return r.require("points").points(0, kMaxPoints); }
+std::vector<Vec3> readPoints(const ObjectReader& r) {
+  return r.require("points").points(0, kMaxPoints);
+}
 
 /// `params` as given, or a `parameterization` (default uniform) of the points.
 /// closeLoop: a periodic curve returning to points[0] needs the parameter of
@@ -90,7 +92,8 @@ Interval readDomain(const ObjectReader& r, Interval def) {
   if (!d) return def;
   const std::vector<double> v = d->numbers(2, 2);
   if (v.size() != 2) d->fail("expected [t0, t1], got " + std::to_string(v.size()) + " numbers");
-  if (!(v[0] < v[1])) d->fail("expected [t0, t1] with t0 < t1, got [" + num(v[0]) + ", " + num(v[1]) + "]");
+  if (!(v[0] < v[1]))
+    d->fail("expected [t0, t1] with t0 < t1, got [" + num(v[0]) + ", " + num(v[1]) + "]");
   return {v[0], v[1]};
 }
 
@@ -138,11 +141,10 @@ std::unique_ptr<Curve> buildBezier(const ObjectReader& r) {
   if (auto d = r.get("degree")) {
     degree = static_cast<int>(d->integer(1, kMaxDegree));
   } else if (points.size() > static_cast<std::size_t>(kMaxDegree) + 1) {
-    r.require("points").fail("a single Bezier curve through " + std::to_string(points.size()) +
-                             " control points would have degree " +
-                             std::to_string(points.size() - 1) + " (at most " +
-                             std::to_string(kMaxDegree) +
-                             "); give `degree` for a piecewise Bezier curve");
+    r.require("points").fail(
+        "a single Bezier curve through " + std::to_string(points.size()) +
+        " control points would have degree " + std::to_string(points.size() - 1) + " (at most " +
+        std::to_string(kMaxDegree) + "); give `degree` for a piecewise Bezier curve");
   }
   return makeBezier(std::move(points), degree);
 }
@@ -180,9 +182,9 @@ std::unique_ptr<Curve> buildCubicSpline(const ObjectReader& r) {
   b.type = static_cast<SplineBoundary>(
       r.choice("boundary", names, closed ? 3 : 0, "spline boundary condition"));
   if (closed && b.type != SplineBoundary::Periodic)
-    r.require("boundary").fail("a closed cubic spline is periodic; boundary `" +
-                               names[static_cast<std::size_t>(b.type)] +
-                               "` contradicts `closed`: true");
+    r.require("boundary")
+        .fail("a closed cubic spline is periodic; boundary `" +
+              names[static_cast<std::size_t>(b.type)] + "` contradicts `closed`: true");
   for (const char* key : {"start_derivative", "end_derivative"}) {
     if (auto n = r.get(key); n && b.type != SplineBoundary::Clamped)
       n->fail(std::string("`") + key + "` applies only with boundary `clamped`, not `" +
@@ -203,7 +205,8 @@ std::unique_ptr<Curve> buildBSpline(const ObjectReader& r) {
     if (k->isString()) {
       const std::size_t kind = k->choice({"uniform", "clamped"}, "knot vector kind");
       if (closed && kind == 1)
-        k->fail("a closed B-spline has periodic uniform knots; `clamped` contradicts `closed`: true");
+        k->fail(
+            "a closed B-spline has periodic uniform knots; `clamped` contradicts `closed`: true");
       if (!closed)
         knots = makeKnots(kind == 0 ? KnotKind::Uniform : KnotKind::Clamped, points.size(), degree);
     } else if (k->isArray()) {
@@ -241,10 +244,9 @@ std::unique_ptr<Curve> buildBallistic(const ObjectReader& r) {
 }
 
 std::unique_ptr<Curve> buildDrag(const ObjectReader& r) {
-  return std::make_unique<DragTrajectory>(r.require("p0").point(), r.require("v0").point(),
-                                          r.point("gravity", kEarthGravity),
-                                          r.require("drag").number(),
-                                          r.require("duration").number());
+  return std::make_unique<DragTrajectory>(
+      r.require("p0").point(), r.require("v0").point(), r.point("gravity", kEarthGravity),
+      r.require("drag").number(), r.require("duration").number());
 }
 
 std::unique_ptr<Curve> buildCircle(const ObjectReader& r) {
@@ -259,7 +261,8 @@ std::unique_ptr<Curve> buildHelix(const ObjectReader& r) {
 
 std::unique_ptr<Curve> buildSpiral(const ObjectReader& r) {
   const Interval d = readDomain(r, {0.0, 4.0 * std::numbers::pi});
-  if (d.length() > 1e5) r.require("domain").fail("a spiral domain longer than 1e5 is not supported");
+  if (d.length() > 1e5)
+    r.require("domain").fail("a spiral domain longer than 1e5 is not supported");
   return makeSpiral(d.lo, d.hi);
 }
 

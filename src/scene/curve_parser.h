@@ -20,7 +20,8 @@ CurveDesc parseCurve(const Node& node, std::size_t index, const MaterialResolver
 /// Every curve `type` the scene format knows, in documentation order.
 std::vector<std::string> curveTypeNames();
 
-/// `transform`: {translate, scale, rotate}; scale, then rotate about x, y, z (degrees), then translate.
+/// `transform`: {translate, scale, rotate}; scale, then rotate about x, y, z (degrees), then
+/// translate.
 Affine parseTransform(const Node& node);
 
 }  // namespace ct::json

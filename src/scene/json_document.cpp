@@ -109,7 +109,8 @@ class LocatingSax {
     return true;
   }
 
-  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) {
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& ex) {
     // position counts the characters read, including the offending one.
     std::size_t offset = position > 0 ? position - 1 : 0;
     if (ex.id == 406) offset = numberStart();  // number overflow: point at the number
@@ -226,8 +227,9 @@ Document::Document(std::string text, std::string file)
   const char* begin = m_text.data();
   const char* end = begin + m_text.size();
   LocatingSax sax(*this, &cursor);
-  nlohmann::ordered_json::sax_parse(CountingIterator(begin, &cursor), CountingIterator(end, &cursor),
-                                    &sax, nlohmann::json::input_format_t::json, true, true);
+  nlohmann::ordered_json::sax_parse(CountingIterator(begin, &cursor),
+                                    CountingIterator(end, &cursor), &sax,
+                                    nlohmann::json::input_format_t::json, true, true);
 }
 
 SourceLoc Document::locFromOffset(const std::string& pointer, std::uint32_t offset) const {
@@ -386,12 +388,11 @@ void Document::applyOverride(const SceneOverride& o) {
       index = cur->size();
       if (tok != "-") {
         if (!arrayIndex(tok, index))
-          throw SceneError(where, "--set: `" + tok + "` is not an array index (of " + curPointer +
-                                      ")");
+          throw SceneError(where,
+                           "--set: `" + tok + "` is not an array index (of " + curPointer + ")");
         if (index > cur->size())
-          throw SceneError(where, "--set: array index " + tok + " is out of range (" +
-                                      curPointer + " has " + std::to_string(cur->size()) +
-                                      " elements)");
+          throw SceneError(where, "--set: array index " + tok + " is out of range (" + curPointer +
+                                      " has " + std::to_string(cur->size()) + " elements)");
       }
       if (index == cur->size()) cur->push_back(last ? Json() : Json::object());
       curPointer += '/';
@@ -399,8 +400,8 @@ void Document::applyOverride(const SceneOverride& o) {
       cur = &(*cur)[index];
     } else {
       throw SceneError(where, std::string("--set: cannot descend into ") +
-                                  (curPointer.empty() ? "the document" : curPointer) + ", which is " +
-                                  typeName(*cur));
+                                  (curPointer.empty() ? "the document" : curPointer) +
+                                  ", which is " + typeName(*cur));
     }
     while (loc->children.size() <= index) loc->children.emplace_back();
     loc = &loc->children[index];

@@ -10,8 +10,8 @@
 
 #include <cstdint>
 #include <string>
-#include <vector>
 #include <unordered_set>
+#include <vector>
 
 namespace ct::json {
 

@@ -94,9 +94,9 @@ double Node::positive(double hi) const {
 
 std::int64_t Node::integer(std::int64_t lo, std::int64_t hi) const {
   if (!isNumber()) typeError("an integer");
-  const std::string range = hi == INT64_MAX ? "must be at least " + std::to_string(lo)
-                                            : "must be between " + std::to_string(lo) + " and " +
-                                                  std::to_string(hi);
+  const std::string range =
+      hi == INT64_MAX ? "must be at least " + std::to_string(lo)
+                      : "must be between " + std::to_string(lo) + " and " + std::to_string(hi);
   if (m_value->is_number_float()) {
     const double d = m_value->get<double>();
     if (!std::isfinite(d) || d != std::floor(d)) typeError("an integer");

@@ -91,7 +91,8 @@ class ObjectReader {
   Node require(std::string_view key) const;
 
   double number(std::string_view key, double def, double lo = -1e300, double hi = 1e300) const;
-  std::int64_t integer(std::string_view key, std::int64_t def, std::int64_t lo, std::int64_t hi) const;
+  std::int64_t integer(std::string_view key, std::int64_t def, std::int64_t lo,
+                       std::int64_t hi) const;
   bool boolean(std::string_view key, bool def) const;
   std::string string(std::string_view key, const std::string& def) const;
   Vec3 vec3(std::string_view key, const Vec3& def) const;

@@ -53,21 +53,23 @@ TriangleMesh parseObj(const std::string& text, const std::string& file) {
     if (w[0] == "v") {
       // x y z [w]; the optional weight is ignored (no rational geometry here).
       if (w.size() < 4 || w.size() > 5)
-        throw ObjError(file, lineNo, "a vertex needs 3 coordinates (`v x y z`), got " +
-                                         std::to_string(w.size() - 1));
+        throw ObjError(
+            file, lineNo,
+            "a vertex needs 3 coordinates (`v x y z`), got " + std::to_string(w.size() - 1));
       Vec3 p;
       for (int k = 0; k < 3; ++k) {
         if (!parseDouble(w[static_cast<std::size_t>(k) + 1], p[k]))
-          throw ObjError(file, lineNo, "vertex coordinate `" + w[static_cast<std::size_t>(k) + 1] +
-                                           "` is not a finite number");
+          throw ObjError(file, lineNo,
+                         "vertex coordinate `" + w[static_cast<std::size_t>(k) + 1] +
+                             "` is not a finite number");
       }
       if (mesh.vertices.size() >= kMaxVertices)
         throw ObjError(file, lineNo, "more than " + std::to_string(kMaxVertices) + " vertices");
       mesh.vertices.push_back(p);
     } else if (w[0] == "f") {
       if (w.size() < 4)
-        throw ObjError(file, lineNo, "a face needs at least 3 vertices, got " +
-                                         std::to_string(w.size() - 1));
+        throw ObjError(file, lineNo,
+                       "a face needs at least 3 vertices, got " + std::to_string(w.size() - 1));
       std::vector<std::uint32_t> face;
       for (std::size_t k = 1; k < w.size(); ++k) {
         const std::string idx = w[k].substr(0, w[k].find('/'));
@@ -80,8 +82,9 @@ TriangleMesh parseObj(const std::string& text, const std::string& file) {
         const long long count = static_cast<long long>(mesh.vertices.size());
         const long long resolved = v > 0 ? v - 1 : count + v;
         if (resolved < 0 || resolved >= count)
-          throw ObjError(file, lineNo, "vertex index " + idx + " is out of range (" +
-                                           std::to_string(count) + " vertices so far)");
+          throw ObjError(file, lineNo,
+                         "vertex index " + idx + " is out of range (" + std::to_string(count) +
+                             " vertices so far)");
         face.push_back(static_cast<std::uint32_t>(resolved));
       }
       for (std::size_t k = 1; k + 1 < face.size(); ++k)

@@ -78,8 +78,8 @@ struct Context {
     const std::string name = n.string();
     for (std::size_t i = 0; i < materialNames.size(); ++i)
       if (materialNames[i] == name) return static_cast<int>(i);
-    n.fail("unknown material `" + name + "`" + didYouMean(name, materialNames) + " (defined: " +
-           quotedList(materialNames, ", ") + ")");
+    n.fail("unknown material `" + name + "`" + didYouMean(name, materialNames) +
+           " (defined: " + quotedList(materialNames, ", ") + ")");
   }
 };
 
@@ -90,9 +90,9 @@ Vec3 nonZero(const Node& n, const char* what) {
 }
 
 CameraDesc parseCamera(const Node& n) {
-  const ObjectReader r(n, {"type", "eye", "look_at", "up", "fov", "height", "aperture",
-                           "focus_distance"},
-                       "the camera");
+  const ObjectReader r(
+      n, {"type", "eye", "look_at", "up", "fov", "height", "aperture", "focus_distance"},
+      "the camera");
   CameraDesc c;
   c.type = static_cast<CameraDesc::Type>(
       r.choice("type", {"perspective", "orthographic"}, 0, "camera type"));
@@ -121,8 +121,9 @@ CameraDesc parseCamera(const Node& n) {
 }
 
 FilmDesc parseFilm(const Node& n) {
-  const ObjectReader r(n, {"resolution", "spp", "seed", "exposure", "tonemap", "transparent",
-                           "filter", "filter_radius", "outputs", "aovs", "half_float"},
+  const ObjectReader r(n,
+                       {"resolution", "spp", "seed", "exposure", "tonemap", "transparent", "filter",
+                        "filter_radius", "outputs", "aovs", "half_float"},
                        "the film");
   FilmDesc f;
   if (auto res = r.get("resolution")) {
@@ -136,7 +137,8 @@ FilmDesc parseFilm(const Node& n) {
   f.spp = static_cast<int>(r.integer("spp", f.spp, 1, kMaxSpp));
   if (auto seed = r.get("seed")) f.seed = seed->unsignedInteger();
   f.exposure = r.number("exposure", f.exposure, -64.0, 64.0);
-  f.tonemap = static_cast<Tonemap>(r.choice("tonemap", {"none", "clamp", "filmic"}, 2, "tone mapping"));
+  f.tonemap =
+      static_cast<Tonemap>(r.choice("tonemap", {"none", "clamp", "filmic"}, 2, "tone mapping"));
   f.transparent = r.boolean("transparent", f.transparent);
   f.filter = static_cast<PixelFilter>(
       r.choice("filter", {"box", "gaussian", "blackman_harris"}, 2, "pixel filter"));
@@ -150,13 +152,14 @@ FilmDesc parseFilm(const Node& n) {
       for (std::size_t i = 0; i < out->size(); ++i) f.outputs.push_back(out->at(i).string());
     }
     for (std::size_t i = 0; i < f.outputs.size(); ++i)
-      if (f.outputs[i].empty()) (out->isString() ? *out : out->at(i)).fail("empty output file name");
+      if (f.outputs[i].empty())
+        (out->isString() ? *out : out->at(i)).fail("empty output file name");
   }
   if (auto aovs = r.get("aovs")) {
     aovs->requireArray(0, 16);
     for (std::size_t i = 0; i < aovs->size(); ++i) {
-      const auto a = static_cast<Aov>(aovs->at(i).choice(
-          {"depth", "normal", "albedo", "curve_id", "t", "variance"}, "AOV"));
+      const auto a = static_cast<Aov>(
+          aovs->at(i).choice({"depth", "normal", "albedo", "curve_id", "t", "variance"}, "AOV"));
       if (std::find(f.aovs.begin(), f.aovs.end(), a) != f.aovs.end())
         aovs->at(i).fail("this AOV is listed twice");
       f.aovs.push_back(a);
@@ -172,8 +175,8 @@ IntegratorDesc parseIntegrator(const Node& n) {
   d.type = static_cast<IntegratorDesc::Type>(
       r.choice("type", {"path", "ao", "debug"}, 0, "integrator type"));
   d.maxDepth = static_cast<int>(r.integer("max_depth", d.maxDepth, 0, kMaxDepth));
-  d.debug = static_cast<IntegratorDesc::Debug>(r.choice(
-      "debug", {"normal", "curve_id", "t", "speed", "curvature"}, 0, "debug mode"));
+  d.debug = static_cast<IntegratorDesc::Debug>(
+      r.choice("debug", {"normal", "curve_id", "t", "speed", "curvature"}, 0, "debug mode"));
   if (auto ao = r.get("ao_distance")) d.aoDistance = ao->positive();
   return d;
 }
@@ -215,7 +218,9 @@ LightDesc parseLight(const Node& n, const Context& ctx, std::size_t defaultType 
       if (auto d = r.get("direction")) l.direction = glm::normalize(nonZero(*d, "`direction`"));
       l.angle = r.number("angle", l.angle, 0.0, 180.0);
       break;
-    case LightDesc::Type::Point: l.position = r.vec3("position", l.position); break;
+    case LightDesc::Type::Point:
+      l.position = r.vec3("position", l.position);
+      break;
     case LightDesc::Type::Sphere:
       l.position = r.vec3("position", l.position);
       if (auto rad = r.get("radius")) l.radius = rad->positive();
@@ -358,9 +363,9 @@ void parseCurves(const Node& n, const Context& ctx, SceneDesc& scene) {
     CurveDesc c = json::parseCurve(n.at(i), i, materials);
     auto [it, inserted] = names.emplace(c.name, i);
     if (!inserted) {
-      const Node at = n.at(i).json().contains("name") ? Node(n.document(), n.at(i).json()["name"],
-                                                             n.at(i).pointer() + "/name")
-                                                      : n.at(i);
+      const Node at = n.at(i).json().contains("name")
+                          ? Node(n.document(), n.at(i).json()["name"], n.at(i).pointer() + "/name")
+                          : n.at(i);
       at.fail("duplicate curve name `" + c.name + "` (also used by " + n.pointer() + "/" +
               std::to_string(it->second) + ")");
     }
@@ -379,10 +384,12 @@ SceneDesc parseDocument(const json::Document& doc) {
     parseCurves(root, ctx, scene);
     return scene;
   }
-  if (!root.isObject()) root.fail("expected a scene object (or an array of curves), got " + root.describe());
-  const ObjectReader r(root, {"camera", "film", "integrator", "background", "lights", "materials",
-                              "curves", "objects"},
-                       "the scene");
+  if (!root.isObject())
+    root.fail("expected a scene object (or an array of curves), got " + root.describe());
+  const ObjectReader r(
+      root,
+      {"camera", "film", "integrator", "background", "lights", "materials", "curves", "objects"},
+      "the scene");
   scene.materials = parseMaterials(r.get("materials"));
   for (const MaterialDesc& m : scene.materials) ctx.materialNames.push_back(m.name);
   if (auto c = r.get("camera")) scene.camera = parseCamera(*c);
@@ -424,11 +431,12 @@ SceneDesc loadScene(const std::string& path, const std::vector<SceneOverride>& o
   const SourceLoc where{path, "", 0, 0};
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw SceneError(where, "scene file not found");
-  if (std::filesystem::is_directory(path, ec)) throw SceneError(where, "is a directory, not a scene file");
+  if (std::filesystem::is_directory(path, ec))
+    throw SceneError(where, "is a directory, not a scene file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxFileBytes)
-    throw SceneError(where, "scene file is too large (" + std::to_string(size) + " bytes, at most " +
-                                std::to_string(kMaxFileBytes) + ")");
+    throw SceneError(where, "scene file is too large (" + std::to_string(size) +
+                                " bytes, at most " + std::to_string(kMaxFileBytes) + ")");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(where, std::string("cannot open scene file: ") + std::strerror(errno));
   std::ostringstream text;

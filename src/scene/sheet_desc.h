@@ -30,18 +30,18 @@ struct SheetDesc {
   int columns = 1;
   std::vector<std::string> rowHeaders;     ///< empty, or one per row
   std::vector<std::string> columnHeaders;  ///< empty, or one per column
-  int cellWidth = 320;  ///< pixels
+  int cellWidth = 320;                     ///< pixels
   int cellHeight = 240;
-  int margin = 16;  ///< around the whole sheet
-  int gap = 8;      ///< between cells and bands
+  int margin = 16;       ///< around the whole sheet
+  int gap = 8;           ///< between cells and bands
   Vec3 background{1.0};  ///< display (sRGB) colour
   Vec3 textColor{0.08};
-  std::string font;  ///< a .ttf path; empty = DejaVu Sans
+  std::string font;    ///< a .ttf path; empty = DejaVu Sans
   int titleSize = 22;  ///< font sizes in pixels
   int headerSize = 16;
   int captionSize = 13;
   std::string cellImages;  ///< folder (relative to the output) for each cell's own image; "" = none
-  std::vector<SheetCellDesc> cells;  ///< in row-major order; grid positions may stay empty
+  std::vector<SheetCellDesc> cells;       ///< in row-major order; grid positions may stay empty
   std::vector<std::string> dependencies;  ///< files the result depends on (sheet, base scene)
 };
 

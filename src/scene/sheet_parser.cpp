@@ -39,7 +39,8 @@ constexpr std::uintmax_t kMaxFileBytes = 512u * 1024u * 1024u;
   throw SceneError(SourceLoc{e.loc().file, e.loc().path, 0, 0}, e.detail());
 }
 
-SceneDesc parseJsonScene(const Json& root, const std::string& path, const std::vector<SceneOverride>& overrides) {
+SceneDesc parseJsonScene(const Json& root, const std::string& path,
+                         const std::vector<SceneOverride>& overrides) {
   SceneDesc scene;
   try {
     scene = parseScene(root.dump(2), path, overrides);
@@ -59,7 +60,8 @@ int readGridAxis(const ObjectReader& r, const char* key, std::vector<std::string
   auto n = r.get(key);
   if (!n) return 0;
   if (n->isNumber()) return static_cast<int>(n->integer(1, kMaxGrid));
-  if (!n->isArray()) n->fail(std::string("expected an array of header strings or a count, got ") + n->describe());
+  if (!n->isArray())
+    n->fail(std::string("expected an array of header strings or a count, got ") + n->describe());
   n->requireArray(1, kMaxGrid);
   for (std::size_t i = 0; i < n->size(); ++i) headers.push_back(n->at(i).string());
   return static_cast<int>(headers.size());
@@ -67,7 +69,9 @@ int readGridAxis(const ObjectReader& r, const char* key, std::vector<std::string
 
 bool safeName(const std::string& s) {
   return !s.empty() && s != "." && s != ".." &&
-         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; });
+         std::all_of(s.begin(), s.end(), [](unsigned char c) {
+           return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+         });
 }
 
 struct CellPlacement {
@@ -88,9 +92,13 @@ BasisPlot readPlot(const Node& n, int width, int height, int sppOverride) {
   o.height = height;
   try {
     checkBasisPlotDegree(o.type, o.degree);
-    return makeBasisPlot(o);
   } catch (const std::invalid_argument& e) {
     (r.has("degree") ? r.require("degree") : n).fail(e.what());
+  }
+  try {
+    return makeBasisPlot(o);
+  } catch (const std::invalid_argument& e) {
+    n.fail(e.what());
   }
 }
 
@@ -123,20 +131,23 @@ SceneDesc parsePatchedScene(const std::string& text, const std::string& path,
   const json::Document doc(text, path);
   Json root = doc.root();
   for (std::size_t i = 0; i < mergePatches.size(); ++i) {
-    const json::Document patch(mergePatches[i], path + " (merge patch " + std::to_string(i + 1) + ")");
+    const json::Document patch(mergePatches[i],
+                               path + " (merge patch " + std::to_string(i + 1) + ")");
     root.merge_patch(patch.root());
   }
   return parseJsonScene(root, path, overrides);
 }
 
-SheetDesc parseSheet(const std::string& text, const std::string& path, const SheetOverrides& overrides) {
+SheetDesc parseSheet(const std::string& text, const std::string& path,
+                     const SheetOverrides& overrides) {
   const json::Document doc(text, path);
   const Node root(doc, doc.root(), "");
   if (!root.isObject()) root.fail("expected a sheet object, got " + root.describe());
-  const ObjectReader r(root,
-                       {"title", "base", "patch", "rows", "columns", "cell_size", "margin", "gap", "background",
-                        "text_color", "font", "title_size", "header_size", "caption_size", "cell_images", "cells"},
-                       "a sheet");
+  const ObjectReader r(
+      root,
+      {"title", "base", "patch", "rows", "columns", "cell_size", "margin", "gap", "background",
+       "text_color", "font", "title_size", "header_size", "caption_size", "cell_images", "cells"},
+      "a sheet");
   const fs::path dir = fs::path(path).parent_path();
   auto resolve = [&dir](const std::string& file) {
     const fs::path p(file);
@@ -160,7 +171,8 @@ SheetDesc parseSheet(const std::string& text, const std::string& path, const She
   sheet.textColor = r.color("text_color", sheet.textColor);
   if (auto f = r.get("font")) {
     sheet.font = resolve(f->string());
-    if (!fs::is_regular_file(sheet.font)) f->fail("font file not found (looked for " + sheet.font + ")");
+    if (!fs::is_regular_file(sheet.font))
+      f->fail("font file not found (looked for " + sheet.font + ")");
   }
   sheet.titleSize = static_cast<int>(r.integer("title_size", sheet.titleSize, 4, 512));
   sheet.headerSize = static_cast<int>(r.integer("header_size", sheet.headerSize, 4, 512));
@@ -177,14 +189,16 @@ SheetDesc parseSheet(const std::string& text, const std::string& path, const She
   Json baseRoot;
   if (baseNode.isString()) {
     basePath = resolve(baseNode.string());
-    if (!fs::is_regular_file(basePath)) baseNode.fail("base scene not found (looked for " + basePath + ")");
+    if (!fs::is_regular_file(basePath))
+      baseNode.fail("base scene not found (looked for " + basePath + ")");
     baseText = readSceneText(basePath);
     baseRoot = json::Document(baseText, basePath).root();
     sheet.dependencies.push_back(basePath);
   } else if (baseNode.isObject()) {
     baseRoot = baseNode.json();
   } else {
-    baseNode.fail("expected a scene file name or an inline scene object, got " + baseNode.describe());
+    baseNode.fail("expected a scene file name or an inline scene object, got " +
+                  baseNode.describe());
   }
   const std::optional<Node> sheetPatch = r.get("patch");
   if (sheetPatch) sheetPatch->requireObject();
@@ -201,27 +215,32 @@ SheetDesc parseSheet(const std::string& text, const std::string& path, const She
     c.requireObject();
     places[i].node = c;
     const bool hasRow = c.json().contains("row"), hasColumn = c.json().contains("column");
-    if (hasRow != hasColumn) c.fail("give both `row` and `column`, or neither for the next free place");
+    if (hasRow != hasColumn)
+      c.fail("give both `row` and `column`, or neither for the next free place");
     if (hasRow) {
-      places[i].row = static_cast<int>(Node(doc, c.json()["row"], c.pointer() + "/row").integer(0, kMaxGrid - 1));
-      places[i].column =
-          static_cast<int>(Node(doc, c.json()["column"], c.pointer() + "/column").integer(0, kMaxGrid - 1));
+      places[i].row = static_cast<int>(
+          Node(doc, c.json()["row"], c.pointer() + "/row").integer(0, kMaxGrid - 1));
+      places[i].column = static_cast<int>(
+          Node(doc, c.json()["column"], c.pointer() + "/column").integer(0, kMaxGrid - 1));
       maxColumn = std::max(maxColumn, places[i].column);
     }
   }
   if (columns == 0)
-    columns = maxColumn >= 0 ? maxColumn + 1
-                             : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(places.size()))));
+    columns = maxColumn >= 0
+                  ? maxColumn + 1
+                  : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(places.size()))));
   std::set<std::pair<int, int>> taken;
   for (const CellPlacement& p : places) {
     if (p.row < 0) continue;
     if (p.column >= columns)
-      p.node->fail("column " + std::to_string(p.column) + " is outside the sheet's " + std::to_string(columns) +
-                   " columns");
+      p.node->fail("column " + std::to_string(p.column) + " is outside the sheet's " +
+                   std::to_string(columns) + " columns");
     if (rows > 0 && p.row >= rows)
-      p.node->fail("row " + std::to_string(p.row) + " is outside the sheet's " + std::to_string(rows) + " rows");
+      p.node->fail("row " + std::to_string(p.row) + " is outside the sheet's " +
+                   std::to_string(rows) + " rows");
     if (!taken.insert({p.row, p.column}).second)
-      p.node->fail("two cells at row " + std::to_string(p.row) + ", column " + std::to_string(p.column));
+      p.node->fail("two cells at row " + std::to_string(p.row) + ", column " +
+                   std::to_string(p.column));
   }
   int next = 0;
   for (CellPlacement& p : places) {
@@ -230,7 +249,8 @@ SheetDesc parseSheet(const std::string& text, const std::string& path, const She
     p.row = next / columns;
     p.column = next % columns;
     if ((rows > 0 && p.row >= rows) || p.row >= kMaxGrid)
-      p.node->fail("no free place left in the " + std::to_string(rows) + "x" + std::to_string(columns) + " grid");
+      p.node->fail("no free place left in the " + std::to_string(rows) + "x" +
+                   std::to_string(columns) + " grid");
     taken.insert({p.row, p.column});
   }
   int usedRows = 0;
@@ -242,24 +262,29 @@ SheetDesc parseSheet(const std::string& text, const std::string& path, const She
   std::set<std::string> names;
   for (const CellPlacement& p : places) {
     const Node& c = *p.node;
-    const ObjectReader cr(c, {"row", "column", "name", "caption", "patch", "set", "plot"}, "a sheet cell");
+    const ObjectReader cr(c, {"row", "column", "name", "caption", "patch", "set", "plot"},
+                          "a sheet cell");
     SheetCellDesc cell;
     cell.row = p.row;
     cell.column = p.column;
     cell.loc = c.loc();
     cell.caption = cr.string("caption", "");
-    std::string defaultName(1, 'r');  // built by append: GCC 12 warns falsely (-Wrestrict) on "r" + ...
+    std::string defaultName(
+        1, 'r');  // built by append: GCC 12 warns falsely (-Wrestrict) on "r" + ...
     defaultName.append(std::to_string(p.row)).append("c").append(std::to_string(p.column));
     cell.name = cr.string("name", defaultName);
     if (!safeName(cell.name))
-      (cr.has("name") ? cr.require("name") : c).fail("a cell name must be a plain file name (letters, digits, _ - .), got `" +
-                                                     cell.name + "`");
+      (cr.has("name") ? cr.require("name") : c)
+          .fail("a cell name must be a plain file name (letters, digits, _ - .), got `" +
+                cell.name + "`");
     if (!names.insert(cell.name).second)
       (cr.has("name") ? cr.require("name") : c).fail("two cells are named `" + cell.name + "`");
-    const std::string where = "cell (row " + std::to_string(p.row) + ", column " + std::to_string(p.column) + ")";
+    const std::string where =
+        "cell (row " + std::to_string(p.row) + ", column " + std::to_string(p.column) + ")";
 
     if (auto plot = cr.get("plot")) {
-      if (cr.has("patch") || cr.has("set")) c.fail(where + ": a plot cell takes no `patch` or `set`");
+      if (cr.has("patch") || cr.has("set"))
+        c.fail(where + ": a plot cell takes no `patch` or `set`");
       BasisPlot bp = readPlot(*plot, sheet.cellWidth, sheet.cellHeight, overrides.spp);
       cell.scene = std::move(bp.scene);
       cell.labels = std::move(bp.labels);
@@ -268,7 +293,8 @@ SheetDesc parseSheet(const std::string& text, const std::string& path, const She
       std::vector<SceneOverride> sets;
       if (auto s = cr.get("set")) {
         s->requireObject();
-        for (const auto& [pointer, value] : s->json().items()) sets.push_back({pointer, value.dump()});
+        for (const auto& [pointer, value] : s->json().items())
+          sets.push_back({pointer, value.dump()});
       }
       auto cellPatch = cr.get("patch");
       if (cellPatch) cellPatch->requireObject();
@@ -283,7 +309,8 @@ SheetDesc parseSheet(const std::string& text, const std::string& path, const She
         }
       } catch (const SceneError& e) {
         std::string inner = e.loc().path.empty() ? "" : e.loc().path + ": ";
-        if (e.loc().line > 0) inner = e.loc().file + ":" + std::to_string(e.loc().line) + ": " + inner;
+        if (e.loc().line > 0)
+          inner = e.loc().file + ":" + std::to_string(e.loc().line) + ": " + inner;
         c.fail(where + ": the patched scene is invalid: " + inner + e.detail());
       }
       if (overrides.spp > 0) cell.scene.film.spp = overrides.spp;
@@ -293,9 +320,10 @@ SheetDesc parseSheet(const std::string& text, const std::string& path, const She
     cell.scene.film.outputs.clear();
     sheet.cells.push_back(std::move(cell));
   }
-  std::sort(sheet.cells.begin(), sheet.cells.end(), [](const SheetCellDesc& a, const SheetCellDesc& b) {
-    return a.row != b.row ? a.row < b.row : a.column < b.column;
-  });
+  std::sort(sheet.cells.begin(), sheet.cells.end(),
+            [](const SheetCellDesc& a, const SheetCellDesc& b) {
+              return a.row != b.row ? a.row < b.row : a.column < b.column;
+            });
 
   if (!sheet.rowHeaders.empty() && static_cast<int>(sheet.rowHeaders.size()) != sheet.rows)
     r.require("rows").fail("the cells fill " + std::to_string(sheet.rows) + " rows but " +

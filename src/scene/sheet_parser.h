@@ -4,8 +4,8 @@
 //   {
 //     "title": "Same points, every curve type",      optional
 //     "base": "scene.json" | { ...scene... },         the scene every cell starts from
-//     "patch": { ... },                               RFC 7386 merge patch applied to the base for every cell
-//     "columns": ["uniform", "chordal"] | 3,          column headers, or just a count
+//     "patch": { ... },                               RFC 7386 merge patch applied to the base for
+//     every cell "columns": ["uniform", "chordal"] | 3,          column headers, or just a count
 //     "rows": ["Catmull-Rom"] | 1,                    row headers, or a count
 //     "cell_size": [320, 240],                        pixels; each cell's film resolution
 //     "margin": 16, "gap": 8,                         pixels
@@ -14,11 +14,13 @@
 //     "title_size": 22, "header_size": 16, "caption_size": 13,     pixels
 //     "cell_images": "cells",                         also write each cell's image into this folder
 //     "cells": [
-//       { "row": 0, "column": 1,                      optional: default is the next free place, row-major
+//       { "row": 0, "column": 1,                      optional: default is the next free place,
+//       row-major
 //         "name": "bezier", "caption": "Bezier",
 //         "patch": { ... },                           RFC 7386 merge patch on top of the sheet's
 //         "set": { "/curves/0/type": "bezier" },      then `--set`-style JSON pointer assignments
-//         "plot": { "type": "bezier", "degree": 3, "title": false, "spp": 16 }   or a basis plot instead
+//         "plot": { "type": "bezier", "degree": 3, "title": false, "spp": 16 }   or a basis plot
+//         instead
 //       } ]
 //   }
 //
@@ -46,7 +48,8 @@ struct SheetOverrides {
 SheetDesc loadSheet(const std::string& path, const SheetOverrides& overrides = {});
 
 /// The same from text in memory; `path` names it in messages and anchors relative file names.
-SheetDesc parseSheet(const std::string& text, const std::string& path, const SheetOverrides& overrides = {});
+SheetDesc parseSheet(const std::string& text, const std::string& path,
+                     const SheetOverrides& overrides = {});
 
 /// True when the file holds a sheet (a JSON object with a `cells` key) rather than a scene.
 /// SceneError when it cannot be read or is not JSON.

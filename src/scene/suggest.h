@@ -19,6 +19,7 @@ std::string closestMatch(std::string_view word, const std::vector<std::string>& 
 std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates);
 
 /// "`a`, `b` or `c`": a list for messages.
-std::string quotedList(const std::vector<std::string>& items, std::string_view lastSeparator = " or ");
+std::string quotedList(const std::vector<std::string>& items,
+                       std::string_view lastSeparator = " or ");
 
 }  // namespace ct

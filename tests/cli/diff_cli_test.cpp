@@ -42,7 +42,8 @@ class DiffCli : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    m_dir = fs::temp_directory_path() / ("ct_diff_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    m_dir = fs::temp_directory_path() /
+            ("ct_diff_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(m_dir);
     fs::create_directories(m_dir);
   }
@@ -64,12 +65,15 @@ class DiffCli : public ::testing::Test {
     fs::remove(err);
     return r;
   }
-  RunResult diff(const std::string& args) const { return run(std::string(CT_CURVETRACE_EXE) + " diff " + args); }
+  RunResult diff(const std::string& args) const {
+    return run(std::string(CT_CURVETRACE_EXE) + " diff " + args);
+  }
 
   /// Files in the test directory, except the capture files.
   std::vector<std::string> listing() const {
     std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(m_dir)) names.push_back(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(m_dir))
+      names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
   }
@@ -112,7 +116,9 @@ double idiffValue(const std::string& out, const std::string& label, double* tole
   const double v = s == "inf" ? INFINITY : std::stod(s);
   if (tolerance) {
     // idiff prints 6 significant digits: half a unit of the last one.
-    *tolerance = v == 0.0 || std::isinf(v) ? 1e-12 : 0.5 * std::pow(10.0, std::floor(std::log10(std::abs(v))) - 5);
+    *tolerance = v == 0.0 || std::isinf(v)
+                     ? 1e-12
+                     : 0.5 * std::pow(10.0, std::floor(std::log10(std::abs(v))) - 5);
   }
   return v;
 }
@@ -122,13 +128,15 @@ bool haveIdiff() { return std::system("command -v idiff >/dev/null 2>&1") == 0; 
 }  // namespace
 
 TEST_F(DiffCli, StatisticsAgreeWithIdiff) {
-  ASSERT_TRUE(haveIdiff()) << "idiff (Debian openimageio-tools, installed by scripts/install-deps) is required";
+  ASSERT_TRUE(haveIdiff())
+      << "idiff (Debian openimageio-tools, installed by scripts/install-deps) is required";
   struct Pair {
     const char* ext;
     float lo, hi, noise;
   };
   // Float EXR in [0,1], an HDR pair (PSNR peak > 1), and 8-bit PNGs.
-  const Pair pairs[] = {{".exr", 0.0f, 1.0f, 0.05f}, {".exr", 0.0f, 4.0f, 0.1f}, {".png", 0.0f, 1.0f, 0.08f}};
+  const Pair pairs[] = {
+      {".exr", 0.0f, 1.0f, 0.05f}, {".exr", 0.0f, 4.0f, 0.1f}, {".png", 0.0f, 1.0f, 0.08f}};
   unsigned seed = 1;
   for (const Pair& p : pairs) {
     ct::Image a = randomRgb(41, 29, seed++, p.lo, p.hi);
@@ -162,7 +170,8 @@ TEST_F(DiffCli, StatisticsAgreeWithIdiff) {
     EXPECT_EQ(j["maxError"]["channel"].get<std::string>(), m[3].str());
     const std::regex counts(R"((\d+) pixels \([^)]*\) over)");
     std::vector<long> idiffCounts;
-    for (auto it = std::sregex_iterator(ref.out.begin(), ref.out.end(), counts); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(ref.out.begin(), ref.out.end(), counts);
+         it != std::sregex_iterator(); ++it)
       idiffCounts.push_back(std::stol((*it)[1]));
     ASSERT_EQ(idiffCounts.size(), 2u);
     EXPECT_EQ(j["warnPixels"].get<long>(), idiffCounts[0]);
@@ -183,10 +192,13 @@ TEST_F(DiffCli, ExitCodesMatchIdiffWhereIdiffIsRight) {
   EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr")).exitCode, 2);
   const std::string lenient = " --fail 0.5 --hardfail 0.25";
   EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + lenient).exitCode, 2);  // max 0.3 > hardfail
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5").exitCode, 1);  // warns at 1e-6
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5").exitCode,
+            1);  // warns at 1e-6
   EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warn 0.5").exitCode, 0);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warnpercent 0.4").exitCode, 0);  // 1 of 256
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warnpercent 0.3").exitCode, 1);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warnpercent 0.4").exitCode,
+            0);  // 1 of 256
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warnpercent 0.3").exitCode,
+            1);
   EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --failpercent 0.4").exitCode, 1);
 }
 
@@ -209,7 +221,8 @@ TEST_F(DiffCli, NanPixelIsDetectedListedAndFails) {
   b.at(6, 4, 0) = INFINITY;
   writeFloatExr(path("a.exr"), a);
   writeFloatExr(path("b.exr"), b);
-  RunResult r = diff(path("a.exr") + " " + path("b.exr") + " --fail 1 --warn 1 --json " + path("d.json"));
+  RunResult r =
+      diff(path("a.exr") + " " + path("b.exr") + " --fail 1 --warn 1 --json " + path("d.json"));
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("(3, 2, G)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(6, 4, R)"), std::string::npos) << r.out;
@@ -240,10 +253,12 @@ TEST_F(DiffCli, FileErrorsExitFourNamingTheFile) {
   const ct::Image a = randomRgb(64, 64, 5, 0.0f, 1.0f);
   writeFloatExr(path("a.exr"), a);
   const std::string full = readFile(path("a.exr"));
-  std::ofstream(path("truncated.exr"), std::ios::binary).write(full.data(), static_cast<std::streamsize>(full.size() / 2));
+  std::ofstream(path("truncated.exr"), std::ios::binary)
+      .write(full.data(), static_cast<std::streamsize>(full.size() / 2));
   std::ofstream(path("text.png")) << "not an image at all\n";
   std::ofstream(path("text.exr")) << "not an image either\n";
-  for (const std::string& bad : {path("missing.exr"), path("truncated.exr"), path("text.png"), path("text.exr")}) {
+  for (const std::string& bad :
+       {path("missing.exr"), path("truncated.exr"), path("text.png"), path("text.exr")}) {
     const RunResult r = diff(path("a.exr") + " " + bad);
     EXPECT_EQ(r.exitCode, 4) << bad << "\n" << r.out << r.err;
     EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
@@ -251,7 +266,8 @@ TEST_F(DiffCli, FileErrorsExitFourNamingTheFile) {
     EXPECT_EQ(swapped.exitCode, 4) << bad;
   }
   // An output that cannot be written is a file error too, and leaves nothing behind.
-  const RunResult r = diff(path("a.exr") + " " + path("a.exr") + " -o " + path("no/such/dir/heat.png"));
+  const RunResult r =
+      diff(path("a.exr") + " " + path("a.exr") + " -o " + path("no/such/dir/heat.png"));
   EXPECT_EQ(r.exitCode, 4);
   EXPECT_NE(r.err.find("heat.png"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("no")));
@@ -264,10 +280,12 @@ TEST_F(DiffCli, WritesHeatMapAndErrorExrAtomically) {
   b.at(9, 7, 0) = 0.5f;   // 0.25
   writeFloatExr(path("a.exr"), a);
   writeFloatExr(path("b.exr"), b);
-  const RunResult r = diff(path("a.exr") + " " + path("b.exr") + " --flip off -o " + path("heat.png") + " -o " +
-                           path("err.exr") + " --json " + path("d.json") + " --junit " + path("j.xml"));
+  const RunResult r =
+      diff(path("a.exr") + " " + path("b.exr") + " --flip off -o " + path("heat.png") + " -o " +
+           path("err.exr") + " --json " + path("d.json") + " --junit " + path("j.xml"));
   EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
-  EXPECT_EQ(listing(), (std::vector<std::string>{"a.exr", "b.exr", "d.json", "err.exr", "heat.png", "j.xml"}));
+  EXPECT_EQ(listing(),
+            (std::vector<std::string>{"a.exr", "b.exr", "d.json", "err.exr", "heat.png", "j.xml"}));
   const ct::Image heat = ct::readImage(path("heat.png"));
   ASSERT_EQ(heat.width, 20);
   ASSERT_EQ(heat.height, 10);
@@ -299,13 +317,15 @@ TEST_F(DiffCli, JsonHoldsEveryStatisticAndTheVerdict) {
   for (float& v : b.pixels) v = std::min(1.0f, v * 1.02f);
   ct::writeImage(path("a.png"), a);
   ct::writeImage(path("b.png"), b);
-  const RunResult r = diff(path("a.png") + " " + path("b.png") + " --fail 0.05 --warn 0.001 --json " + path("d.json"));
+  const RunResult r = diff(path("a.png") + " " + path("b.png") +
+                           " --fail 0.05 --warn 0.001 --json " + path("d.json"));
   EXPECT_EQ(r.exitCode, 1) << r.out;
   const nlohmann::json j = nlohmann::json::parse(readFile(path("d.json")));
   EXPECT_EQ(j["verdict"], "WARNING");
   EXPECT_EQ(j["exitCode"], 1);
-  for (const char* key : {"meanError", "rmsError", "psnr", "maxError", "warnPixels", "warnPercent", "failPixels",
-                          "failPercent", "flip", "noise", "coverage", "healthA", "healthB", "thresholds"})
+  for (const char* key :
+       {"meanError", "rmsError", "psnr", "maxError", "warnPixels", "warnPercent", "failPixels",
+        "failPercent", "flip", "noise", "coverage", "healthA", "healthB", "thresholds"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_TRUE(j["flip"]["computed"].get<bool>());
   EXPECT_EQ(j["flip"]["variant"], "LDR-FLIP");  // PNG inputs are display-referred
@@ -323,7 +343,8 @@ TEST_F(DiffCli, CropAndMaskLimitTheComparison) {
   EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr")).exitCode, 2);
   EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --crop 4,4,8,8").exitCode, 0);
   EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --crop 0,0,8,8").exitCode, 2);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --crop 8,8,8,8").exitCode, 3);  // outside the image
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --crop 8,8,8,8").exitCode,
+            3);  // outside the image
   ct::Image mask = makeImage(12, 12, {"Y"}, 1.0f);
   mask.at(1, 1, 0) = 0.0f;
   writeFloatExr(path("mask.exr"), mask);
@@ -332,7 +353,8 @@ TEST_F(DiffCli, CropAndMaskLimitTheComparison) {
 
 TEST_F(DiffCli, NoiseAwareModeWithVarianceLayers) {
   auto render = [](unsigned seed, float bias) {
-    ct::Image img = makeImage(40, 40, {"R", "G", "B", "variance.R", "variance.G", "variance.B"}, 0.0f);
+    ct::Image img =
+        makeImage(40, 40, {"R", "G", "B", "variance.R", "variance.G", "variance.B"}, 0.0f);
     std::mt19937 rng(seed);
     const float varOfMean = 0.02f * 0.02f;
     std::normal_distribution<float> noise(0.0f, std::sqrt(varOfMean));

@@ -25,6 +25,14 @@ struct Result {
   std::string err;
 };
 
+/// "path" for a shell command line (built with += to dodge a GCC 12 -Wrestrict false positive).
+std::string quote(const fs::path& p) {
+  std::string q = "\"";
+  q += p.string();
+  q += '"';
+  return q;
+}
+
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
@@ -36,7 +44,8 @@ class SampleCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     m_dir = fs::temp_directory_path() /
-            ("ct_sample_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            ("ct_sample_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(m_dir);
     fs::create_directories(m_dir);
     // p(t) = sum B_i^3(t) b_i with b = (0,0) (1,2) (3,2) (4,0); a quadratic q; a circle.
@@ -55,8 +64,8 @@ class SampleCommand : public ::testing::Test {
 
   Result run(const std::string& args) const {
     const fs::path out = path("stdout.txt"), err = path("stderr.txt");
-    const std::string cmd = std::string("\"") + CT_CURVETRACE_EXE + "\" " + args + " >\"" +
-                            out.string() + "\" 2>\"" + err.string() + "\"";
+    std::string cmd = quote(CT_CURVETRACE_EXE);
+    cmd += " " + args + " >" + quote(out) + " 2>" + quote(err);
     const int raw = std::system(cmd.c_str());
     Result r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -67,7 +76,7 @@ class SampleCommand : public ::testing::Test {
     return r;
   }
 
-  std::string scene() const { return "\"" + path("scene.json").string() + "\""; }
+  std::string scene() const { return quote(path("scene.json")); }
 
   fs::path m_dir;
 };
@@ -107,7 +116,8 @@ P arcVelocity(double t) {
 }
 P arcAcceleration(double t) {
   // 6[(1-t)(b2 - 2b1 + b0) + t(b3 - 2b2 + b1)]
-  return {6 * ((1 - t) * (3 - 2 + 0) + t * (4 - 6 + 1)), 6 * ((1 - t) * (2 - 4) + t * (0 - 4 + 2)), 0.0};
+  return {6 * ((1 - t) * (3 - 2 + 0) + t * (4 - 6 + 1)), 6 * ((1 - t) * (2 - 4) + t * (0 - 4 + 2)),
+          0.0};
 }
 
 }  // namespace
@@ -174,7 +184,8 @@ TEST_F(SampleCommand, AtOutsideTheDomainIsAnError) {
   const Result r = run("sample " + scene() + " --curve arc --at 0.5,1.5");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "");
-  EXPECT_NE(r.err.find("t = 1.5 is outside the domain [0, 1] of curve `arc`"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("t = 1.5 is outside the domain [0, 1] of curve `arc`"), std::string::npos)
+      << r.err;
   EXPECT_EQ(run("sample " + scene() + " --at abc").status, 1);
 }
 
@@ -195,8 +206,10 @@ TEST_F(SampleCommand, BezierConversionOfAQuadraticIsItsDegreeElevation) {
   const auto f = fields(ls[1]);
   ASSERT_EQ(f.size(), 18u);
   // Elevation: c0 = q0, c1 = (q0 + 2 q1)/3, c2 = (2 q1 + q2)/3, c3 = q2.
-  const double expected[] = {0, 0, 0, 2.0 / 3, 2.0 / 3, 2.0 / 3, 4.0 / 3, 2.0 / 3, 5.0 / 3, 2, 0, 3};
-  for (int i = 0; i < 12; ++i) EXPECT_NEAR(num(f[static_cast<std::size_t>(i) + 4]), expected[i], 1e-15) << i;
+  const double expected[] = {0,       0,       0,       2.0 / 3, 2.0 / 3, 2.0 / 3,
+                             4.0 / 3, 2.0 / 3, 5.0 / 3, 2,       0,       3};
+  for (int i = 0; i < 12; ++i)
+    EXPECT_NEAR(num(f[static_cast<std::size_t>(i) + 4]), expected[i], 1e-15) << i;
   EXPECT_EQ(num(f[2]), 0.0);
   EXPECT_EQ(num(f[3]), 1.0);
   EXPECT_LT(num(f[16]), 1e-12);
@@ -204,7 +217,8 @@ TEST_F(SampleCommand, BezierConversionOfAQuadraticIsItsDegreeElevation) {
 }
 
 TEST_F(SampleCommand, BezierConversionOfACircleReportsItsError) {
-  const Result r = run("sample " + scene() + " --curve ring --bezier --tolerance 1e-6 --format json");
+  const Result r =
+      run("sample " + scene() + " --curve ring --bezier --tolerance 1e-6 --format json");
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   const auto& c = j["curves"][0];
@@ -254,13 +268,13 @@ TEST_F(SampleCommand, ObjPolylines) {
 
 TEST_F(SampleCommand, OutputFileIsWrittenAtomically) {
   const fs::path out = path("samples.csv");
-  const Result ok = run("sample " + scene() + " --samples 3 -o \"" + out.string() + "\"");
+  const Result ok = run("sample " + scene() + " --samples 3 -o " + quote(out));
   ASSERT_EQ(ok.status, 0) << ok.err;
   EXPECT_EQ(ok.out, "");
   const Result direct = run("sample " + scene() + " --samples 3");
   EXPECT_EQ(readFile(out), direct.out);
   // The extension picks the format when --format is absent.
-  const Result obj = run("sample " + scene() + " --samples 3 -o \"" + path("s.obj").string() + "\"");
+  const Result obj = run("sample " + scene() + " --samples 3 -o " + quote(path("s.obj")));
   ASSERT_EQ(obj.status, 0) << obj.err;
   EXPECT_EQ(readFile(path("s.obj")).rfind("# curvetrace sample", 0), 0u);
 }
@@ -268,7 +282,7 @@ TEST_F(SampleCommand, OutputFileIsWrittenAtomically) {
 TEST_F(SampleCommand, BadInputExitsNonZeroAndLeavesNoFile) {
   write("broken.json", "{\"curves\": [\n  {\"type\": \"bezier\", \"points\": [[0,0],[1,1]],}\n]}");
   const fs::path out = path("never.csv");
-  const Result r = run("sample \"" + path("broken.json").string() + "\" -o \"" + out.string() + "\"");
+  const Result r = run("sample " + quote(path("broken.json")) + " -o " + quote(out));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("broken.json:2:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("syntax error"), std::string::npos) << r.err;
@@ -277,21 +291,23 @@ TEST_F(SampleCommand, BadInputExitsNonZeroAndLeavesNoFile) {
   for (const auto& e : fs::directory_iterator(m_dir))
     EXPECT_EQ(e.path().filename().string().find("never.csv"), std::string::npos) << e.path();
 
-  write("semantic.json", R"({"curves": [{"type": "lagrange", "degree": 3, "points": [[0,0],[1,1],[2,0]]}]})");
-  const Result s = run("sample \"" + path("semantic.json").string() + "\" -o \"" + out.string() + "\"");
+  write("semantic.json",
+        R"({"curves": [{"type": "lagrange", "degree": 3, "points": [[0,0],[1,1],[2,0]]}]})");
+  const Result s = run("sample " + quote(path("semantic.json")) + " -o " + quote(out));
   EXPECT_EQ(s.status, 1);
   EXPECT_NE(s.err.find("/curves/0/points: a degree-3 Lagrange curve needs 4 points, got 3"),
             std::string::npos)
       << s.err;
   EXPECT_FALSE(fs::exists(out));
 
-  const Result missing = run("sample \"" + path("nope.json").string() + "\"");
+  const Result missing = run("sample " + quote(path("nope.json")));
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.err.find("nope.json: scene file not found"), std::string::npos) << missing.err;
 }
 
 TEST_F(SampleCommand, SetOverridesTheScene) {
-  const Result r = run("sample " + scene() + " --curve arc --at 0 --set /curves/0/points/0=[7,8,9]");
+  const Result r =
+      run("sample " + scene() + " --curve arc --at 0 --set /curves/0/points/0=[7,8,9]");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(lines(r.out).at(1), "arc,0,7,8,9");
 }
@@ -310,7 +326,8 @@ TEST_F(SampleCommand, OptionConflictsAndHelp) {
 }
 
 TEST_F(SampleCommand, ShowcaseSamples) {
-  const Result r = run(std::string("sample \"") + CT_SOURCE_DIR + "/scenes/showcase.json\" --samples 5");
+  const Result r =
+      run("sample " + quote(fs::path(CT_SOURCE_DIR) / "scenes" / "showcase.json") + " --samples 5");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(lines(r.out).at(0), "curve,t,x,y,z");
   EXPECT_GT(lines(r.out).size(), 5u);

@@ -8,7 +8,8 @@
 TEST(Colormap, MagmaEndpointsAndMiddle) {
   const auto lo = ct::magma(0.0f);
   const auto hi = ct::magma(1.0f);
-  // matplotlib magma: first entry (0.001462, 0.000466, 0.013866), last (0.987053, 0.991438, 0.749504).
+  // matplotlib magma: first entry (0.001462, 0.000466, 0.013866), last (0.987053, 0.991438,
+  // 0.749504).
   EXPECT_NEAR(lo[0], 0.001462f, 1e-6f);
   EXPECT_NEAR(lo[1], 0.000466f, 1e-6f);
   EXPECT_NEAR(lo[2], 0.013866f, 1e-6f);
@@ -25,7 +26,9 @@ TEST(Colormap, MagmaLightnessIncreases) {
   // A perceptually uniform sequential map: luminance of the decoded colour rises throughout.
   auto lum = [](float t) {
     const auto c = ct::magma(t);
-    auto lin = [](float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); };
+    auto lin = [](float v) {
+      return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+    };
     return 0.2126f * lin(c[0]) + 0.7152f * lin(c[1]) + 0.0722f * lin(c[2]);
   };
   float prev = lum(0.0f);

@@ -243,7 +243,8 @@ TEST(Diff, ChannelsAndLayersMatchByName) {
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 4; ++x)
-      for (const std::string& n : a.channels) b.at(x, y, b.channelIndex(n)) = a.at(x, y, a.channelIndex(n)) = u(rng);
+      for (const std::string& n : a.channels)
+        b.at(x, y, b.channelIndex(n)) = a.at(x, y, a.channelIndex(n)) = u(rng);
   EXPECT_EQ(ct::diffImages(a, b, noFlip()).maxError, 0.0);
   b.at(1, 1, b.channelIndex("diffuse.R")) += 0.5f;
   ct::DiffOptions o = noFlip();
@@ -392,4 +393,17 @@ TEST(Diff, InfiniteDepthOfMissesMatchesButAChangeFails) {
   EXPECT_EQ(r.verdict, ct::Verdict::Fail);
   o.metric = ct::DiffMetric::Mean;  // other metrics gate it too
   EXPECT_EQ(ct::diffImages(a, b, o).verdict, ct::Verdict::Fail);
+}
+
+TEST(Diff, OpaqueAlphaFallsBackToIdForClasses) {
+  ct::Image a = makeImage(8, 8, {"R", "G", "B", "A", "curve_id"}, 1.0f);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) a.at(x, y, 4) = x < 4 ? -1.0f : 3.0f;
+  const ct::DiffResult r = ct::diffImages(a, a, noFlip());
+  EXPECT_EQ(r.coverageSource, "curve_id");
+  EXPECT_EQ(r.classMap[2 * 8 + 1], 0);
+  EXPECT_EQ(r.classMap[2 * 8 + 6], 2);
+  ct::Image t = a;
+  t.at(0, 0, 3) = 0.0f;  // a transparent film: alpha decides
+  EXPECT_EQ(ct::diffImages(t, t, noFlip()).coverageSource, "A");
 }

@@ -81,7 +81,8 @@ TEST(Flip, GreenVersusBlueIsTheMaximumOne) {
 TEST(Flip, FlatGreyStepMatchesClosedForm) {
   // sRGB 0.5 -> linear 0.21404, L* = 116 * cbrt(0.21404) - 16 = 53.389; sRGB 0.8 ->
   // linear 0.60383, L* = 82.046 (grey: a* = b* = 0).
-  const std::vector<float> a = constant(16, 16, 0.5f, 0.5f, 0.5f), b = constant(16, 16, 0.8f, 0.8f, 0.8f);
+  const std::vector<float> a = constant(16, 16, 0.5f, 0.5f, 0.5f),
+                           b = constant(16, 16, 0.8f, 0.8f, 0.8f);
   const double l1[3] = {53.389, 0, 0}, l2[3] = {82.046, 0, 0};
   const double expected = flatColorFlip(l1, l2);
   for (float v : ct::ldrFlip(a, b, 16, 16)) EXPECT_NEAR(v, expected, 2e-3);
@@ -150,7 +151,8 @@ TEST(Flip, HdrExposureBracketFollowsToneMapper) {
   EXPECT_NEAR(aces(std::exp2(r.startExposure) * 8.0), 0.85, 1e-6);
   // Median of 128 values 8 and 128 values 0.25 (linear interpolation) is 4.125.
   EXPECT_NEAR(aces(std::exp2(r.stopExposure) * 4.125), 0.85, 1e-6);
-  EXPECT_EQ(r.exposures, std::max(2, static_cast<int>(std::ceil(r.stopExposure - r.startExposure))));
+  EXPECT_EQ(r.exposures,
+            std::max(2, static_cast<int>(std::ceil(r.stopExposure - r.startExposure))));
   EXPECT_GT(meanOf(r.map), 0.01);
 }
 

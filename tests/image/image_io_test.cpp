@@ -31,14 +31,16 @@ class TempDir {
   fs::path operator/(const std::string& name) const { return m_path / name; }
   const fs::path& path() const { return m_path; }
   std::size_t entryCount() const {
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(m_path), fs::directory_iterator()));
+    return static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(m_path), fs::directory_iterator()));
   }
 
  private:
   fs::path m_path;
 };
 
-ct::Image randomImage(int w, int h, std::vector<std::string> channels, unsigned seed, float lo, float hi) {
+ct::Image randomImage(int w, int h, std::vector<std::string> channels, unsigned seed, float lo,
+                      float hi) {
   ct::Image img;
   img.width = w;
   img.height = h;
@@ -70,7 +72,8 @@ TEST(ImageIo, ExrFloatRoundTripIsExactWithAllChannels) {
     const int cb = back.channelIndex(name);
     ASSERT_GE(cb, 0) << name;
     for (int y = 0; y < 5; ++y)
-      for (int x = 0; x < 7; ++x) EXPECT_EQ(back.at(x, y, cb), img.at(x, y, ci)) << name << " " << x << "," << y;
+      for (int x = 0; x < 7; ++x)
+        EXPECT_EQ(back.at(x, y, cb), img.at(x, y, ci)) << name << " " << x << "," << y;
   }
 }
 
@@ -123,7 +126,8 @@ TEST(ImageIo, WriteLeavesNoTemporaryFiles) {
   ct::writeImage((dir / "x.png").string(), img);
   ct::writeImage((dir / "x.exr").string(), img);  // overwrite in place
   std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"x.exr", "x.png"}));
 }

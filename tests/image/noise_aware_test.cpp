@@ -23,7 +23,8 @@ ct::Image fakeRender(int w, int h, int n, float bias, unsigned seed, bool estima
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       for (int c = 0; c < 3; ++c) {
-        const float mean = (0.2f + 0.6f * static_cast<float>(x) / w) * (1.0f + bias) * (c == 1 ? 0.8f : 1.0f);
+        const float mean =
+            (0.2f + 0.6f * static_cast<float>(x) / w) * (1.0f + bias) * (c == 1 ? 0.8f : 1.0f);
         std::normal_distribution<float> sample(mean, sigma);
         double s = 0.0, s2 = 0.0;
         for (int k = 0; k < n; ++k) {
@@ -34,7 +35,8 @@ ct::Image fakeRender(int w, int h, int n, float bias, unsigned seed, bool estima
         const double mu = s / n;
         const double sampleVar = (s2 - n * mu * mu) / (n - 1);
         img.at(x, y, c) = static_cast<float>(mu);
-        img.at(x, y, 3 + c) = static_cast<float>(estimateVariance ? sampleVar / n : sigma * sigma / n);
+        img.at(x, y, 3 + c) =
+            static_cast<float>(estimateVariance ? sampleVar / n : sigma * sigma / n);
       }
     }
   }
@@ -126,4 +128,29 @@ TEST(NoiseAware, DifferenceWithoutVarianceIsCertain) {
   EXPECT_TRUE(r.noise.rejected);
   EXPECT_EQ(r.noise.maxX, 0);
   EXPECT_EQ(r.noise.maxChannel, "R");
+}
+
+TEST(NoiseAware, HalfFloatRoundingIsNotADifference) {
+  // A noise-free sky stored as half: variances flushed to 0, values one half-ulp apart.
+  ct::Image a;
+  a.width = 16;
+  a.height = 4;
+  a.channels = {"R", "G", "B", "variance.R", "variance.G", "variance.B"};
+  a.pixels.assign(16 * 4 * 6, 0.0f);
+  for (int x = 0; x < 16; ++x)
+    for (int y = 0; y < 4; ++y)
+      for (int c = 0; c < 3; ++c) a.at(x, y, c) = 0.7890625f;  // exactly a half
+  ct::Image b = a;
+  for (int x = 0; x < 16; x += 3) b.at(x, 1, 2) = 0.789550781f;  // the next half up
+  const ct::DiffResult r = ct::diffImages(a, b, noiseOptions(1e-3));
+  EXPECT_TRUE(r.noise.halfQuantization);
+  EXPECT_EQ(r.noise.certainRejections, 0);
+  EXPECT_FALSE(r.noise.rejected);
+  // The same difference between values that are not halves (float data) is certain.
+  ct::Image fa = a, fb = b;
+  for (float* v : {&fa.at(0, 0, 0), &fb.at(0, 0, 0)}) *v = 0.1f;  // not half-exact
+  const ct::DiffResult f = ct::diffImages(fa, fb, noiseOptions(1e-3));
+  EXPECT_FALSE(f.noise.halfQuantization);
+  EXPECT_GT(f.noise.certainRejections, 0);
+  EXPECT_TRUE(f.noise.rejected);
 }

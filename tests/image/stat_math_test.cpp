@@ -29,7 +29,8 @@ TEST(StatMath, IncompleteBetaMatchesClosedForms) {
     EXPECT_NEAR(ct::regularizedIncompleteBeta(1.0, 4.0, x), 1.0 - std::pow(1.0 - x, 4.0), 1e-12);
     EXPECT_NEAR(ct::regularizedIncompleteBeta(2.0, 2.0, x), 3 * x * x - 2 * x * x * x, 1e-12);
     // I_x(1/2, 1/2) = (2/pi) asin(sqrt x).
-    EXPECT_NEAR(ct::regularizedIncompleteBeta(0.5, 0.5, x), 2.0 / std::numbers::pi * std::asin(std::sqrt(x)), 1e-10);
+    EXPECT_NEAR(ct::regularizedIncompleteBeta(0.5, 0.5, x),
+                2.0 / std::numbers::pi * std::asin(std::sqrt(x)), 1e-10);
   }
   EXPECT_EQ(ct::regularizedIncompleteBeta(2.0, 3.0, 0.0), 0.0);
   EXPECT_EQ(ct::regularizedIncompleteBeta(2.0, 3.0, 1.0), 1.0);
@@ -61,7 +62,8 @@ TEST(StatMath, BinomialTailMatchesDirectSum) {
     for (double p : {0.01, 0.05, 0.3, 0.9}) {
       for (std::int64_t k = 0; k <= n; k += std::max<std::int64_t>(1, n / 9)) {
         const double expected = k == 0 ? 1.0 : binomialTailBySum(n, k, p);
-        EXPECT_NEAR(ct::binomialUpperTail(n, k, p), expected, 1e-10 + 1e-8 * expected) << n << " " << k << " " << p;
+        EXPECT_NEAR(ct::binomialUpperTail(n, k, p), expected, 1e-10 + 1e-8 * expected)
+            << n << " " << k << " " << p;
       }
     }
   }

@@ -63,8 +63,8 @@ TEST(CurveParser, PolynomialRowsArePerDimensionLowestPowerFirst) {
 }
 
 TEST(CurveParser, PolynomialRowLengthsMustMatch) {
-  const ct::SceneError e =
-      ct::test::parseError(R"({"curves": [{"type": "polynomial", "coefficients": [[0, 1], [0, 0, 1]]}]})");
+  const ct::SceneError e = ct::test::parseError(
+      R"({"curves": [{"type": "polynomial", "coefficients": [[0, 1], [0, 0, 1]]}]})");
   EXPECT_EQ(e.loc().path, "/curves/0/coefficients/1");
 }
 
@@ -79,18 +79,22 @@ TEST(CurveParser, PolynomialDomain) {
 TEST(CurveParser, LagrangeWithParamsAndParameterizations) {
   const std::vector<Vec3> pts = {Vec3(0, 0, 0), Vec3(1, 2, 0), Vec3(3, 1, 0), Vec3(4, 4, 1)};
   expectSameCurve(
-      *parseOne(R"({"type": "lagrange", "points": [[0,0],[1,2],[3,1],[4,4,1]], "params": [0, 0.2, 0.7, 1.5]})"),
+      *parseOne(
+          R"({"type": "lagrange", "points": [[0,0],[1,2],[3,1],[4,4,1]], "params": [0, 0.2, 0.7, 1.5]})"),
       ct::LagrangeCurve(pts, {0, 0.2, 0.7, 1.5}));
   expectSameCurve(*parseOne(R"({"type": "lagrange", "points": [[0,0],[1,2],[3,1],[4,4,1]]})"),
                   ct::LagrangeCurve(pts, {0, 1.0 / 3, 2.0 / 3, 1}));
   expectSameCurve(
-      *parseOne(R"({"type": "lagrange", "degree": 3, "points": [[0,0],[1,2],[3,1],[4,4,1]], "parameterization": "chordal"})"),
+      *parseOne(
+          R"({"type": "lagrange", "degree": 3, "points": [[0,0],[1,2],[3,1],[4,4,1]], "parameterization": "chordal"})"),
       ct::LagrangeCurve(pts, ct::parameterize(pts, ct::Parameterization::Chordal)));
   expectSameCurve(
-      *parseOne(R"({"type": "lagrange", "points": [[0,0],[1,2],[3,1],[4,4,1]], "parameterization": "centripetal"})"),
+      *parseOne(
+          R"({"type": "lagrange", "points": [[0,0],[1,2],[3,1],[4,4,1]], "parameterization": "centripetal"})"),
       ct::LagrangeCurve(pts, ct::parameterize(pts, ct::Parameterization::Centripetal)));
   // Interpolation at the given parameters, independently of the library.
-  auto c = parseOne(R"({"type": "lagrange", "points": [[0,0],[1,2],[3,1]], "params": [0, 0.25, 1]})");
+  auto c =
+      parseOne(R"({"type": "lagrange", "points": [[0,0],[1,2],[3,1]], "params": [0, 0.25, 1]})");
   expectNear(c->position(0.25), Vec3(1, 2, 0), 1e-14, "through p1");
 }
 
@@ -105,7 +109,8 @@ TEST(CurveParser, BezierSingleAndPiecewise) {
   }
   const std::vector<Vec3> pts = {Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 0, 0), Vec3(3, -1, 0),
                                  Vec3(4, 0, 0)};
-  auto pw = parseOne(R"({"type": "bezier", "degree": 2, "points": [[0,0],[1,1],[2,0],[3,-1],[4,0]]})");
+  auto pw =
+      parseOne(R"({"type": "bezier", "degree": 2, "points": [[0,0],[1,1],[2,0],[3,-1],[4,0]]})");
   expectSameCurve(*pw, *ct::makeBezier(pts, 2));
   // Piece k of K covers [k/K, (k+1)/K]: the joint point is at t = 0.5.
   expectNear(pw->position(0.5), Vec3(2, 0, 0), 1e-14, "joint");
@@ -116,11 +121,12 @@ TEST(CurveParser, HermiteFromPointsAndTangents) {
   expectSameCurve(*c, *ct::makeHermite(Vec3(0), Vec3(1, 0, 0), Vec3(0, 3, 0), Vec3(0, -3, 0)));
   expectNear(c->evaluate(0.0).d1, Vec3(0, 3, 0), 1e-13, "s0");
   expectNear(c->evaluate(1.0).d1, Vec3(0, -3, 0), 1e-13, "s1");
-  EXPECT_NE(ct::test::parseError(
-                R"({"curves": [{"type": "hermite", "points": [[0,0],[1,0],[2,0]], "tangents": [[0,1],[0,1]]}]})")
-                .detail()
-                .find("exactly 2 points [p0, p1], got 3"),
-            std::string::npos);
+  EXPECT_NE(
+      ct::test::parseError(
+          R"({"curves": [{"type": "hermite", "points": [[0,0],[1,0],[2,0]], "tangents": [[0,1],[0,1]]}]})")
+          .detail()
+          .find("exactly 2 points [p0, p1], got 3"),
+      std::string::npos);
 }
 
 TEST(CurveParser, Splines) {
@@ -130,28 +136,34 @@ TEST(CurveParser, Splines) {
   const std::vector<double> uniform = ct::parameterize(pts, ct::Parameterization::Uniform);
   expectSameCurve(*parseOne(R"({"type": "linear_spline", )" + p + "}"),
                   *ct::makeLinearSpline(pts, uniform));
-  expectSameCurve(*parseOne(R"({"type": "quadratic_spline", "start_derivative": [1, 1], )" + p + "}"),
-                  *ct::makeQuadraticSpline(pts, uniform, Vec3(1, 1, 0)));
+  expectSameCurve(
+      *parseOne(R"({"type": "quadratic_spline", "start_derivative": [1, 1], )" + p + "}"),
+      *ct::makeQuadraticSpline(pts, uniform, Vec3(1, 1, 0)));
   expectSameCurve(*parseOne(R"({"type": "cubic_spline", )" + p + "}"),
                   *ct::makeCubicSpline(pts, uniform, {}));
   ct::CubicBoundary clamped{ct::SplineBoundary::Clamped, Vec3(1, 0, 0), Vec3(0, -1, 0)};
   expectSameCurve(
-      *parseOne(R"({"type": "cubic_spline", "boundary": "clamped", "start_derivative": [1,0], "end_derivative": [0,-1], "params": [0, 1, 2, 3, 4], )" +
-                p + "}"),
+      *parseOne(
+          R"({"type": "cubic_spline", "boundary": "clamped", "start_derivative": [1,0], "end_derivative": [0,-1], "params": [0, 1, 2, 3, 4], )" +
+          p + "}"),
       *ct::makeCubicSpline(pts, {0, 1, 2, 3, 4}, clamped));
   ct::CubicBoundary nak{ct::SplineBoundary::NotAKnot, {}, {}};
-  expectSameCurve(*parseOne(R"({"type": "cubic_spline", "boundary": "not-a-knot", "parameterization": "chordal", )" +
-                            p + "}"),
-                  *ct::makeCubicSpline(pts, ct::parameterize(pts, ct::Parameterization::Chordal), nak));
+  expectSameCurve(
+      *parseOne(
+          R"({"type": "cubic_spline", "boundary": "not-a-knot", "parameterization": "chordal", )" +
+          p + "}"),
+      *ct::makeCubicSpline(pts, ct::parameterize(pts, ct::Parameterization::Chordal), nak));
   // closed -> periodic; the return to p0 gets its own parameter.
   std::vector<Vec3> loop = pts;
   loop.push_back(pts[0]);
   ct::CubicBoundary periodic{ct::SplineBoundary::Periodic, {}, {}};
   auto closed = parseOne(R"({"type": "cubic_spline", "closed": true, )" + p + "}");
-  expectSameCurve(*closed, *ct::makeCubicSpline(pts, ct::parameterize(loop, ct::Parameterization::Uniform),
-                                                periodic));
+  expectSameCurve(
+      *closed,
+      *ct::makeCubicSpline(pts, ct::parameterize(loop, ct::Parameterization::Uniform), periodic));
   expectNear(closed->position(closed->domain().hi), pts[0], 1e-12, "closes");
-  expectSameCurve(*parseOne(R"({"type": "cubic_spline", "boundary": "periodic", )" + p + "}"), *closed);
+  expectSameCurve(*parseOne(R"({"type": "cubic_spline", "boundary": "periodic", )" + p + "}"),
+                  *closed);
 }
 
 TEST(CurveParser, BSplineKnotKinds) {
@@ -167,27 +179,32 @@ TEST(CurveParser, BSplineKnotKinds) {
                   ct::BSplineCurve(pts, 2, ct::makeKnots(ct::KnotKind::Uniform, 5, 2)));
   const std::vector<double> knots = {0, 0, 0, 0.3, 0.5, 1, 1, 1};
   expectSameCurve(
-      *parseOne(R"({"type": "bspline", "degree": 2, "knots": [0, 0, 0, 0.3, 0.5, 1, 1, 1], )" + p + "}"),
+      *parseOne(R"({"type": "bspline", "degree": 2, "knots": [0, 0, 0, 0.3, 0.5, 1, 1, 1], )" + p +
+                "}"),
       ct::BSplineCurve(pts, 2, knots));
   expectSameCurve(*parseOne(R"({"type": "bspline", "closed": true, )" + p + "}"),
                   ct::BSplineCurve(pts, 3, {}, true));
-  EXPECT_EQ(ct::test::parseError(R"({"curves": [{"type": "bspline", "closed": true, "knots": "clamped", )" +
-                                 p + "}]}")
-                .loc()
-                .path,
-            "/curves/0/knots");
+  EXPECT_EQ(
+      ct::test::parseError(
+          R"({"curves": [{"type": "bspline", "closed": true, "knots": "clamped", )" + p + "}]}")
+          .loc()
+          .path,
+      "/curves/0/knots");
 }
 
 TEST(CurveParser, CatmullRomAlphaAndParameterizationAlias) {
   const std::vector<Vec3> pts = {Vec3(0, 0, 0), Vec3(1, 2, 0), Vec3(3, 1, 0), Vec3(4, 3, 0)};
   const std::string p = R"("points": [[0,0],[1,2],[3,1],[4,3]])";
-  expectSameCurve(*parseOne(R"({"type": "catmull_rom", )" + p + "}"), *ct::makeCatmullRom(pts, 0.5));
+  expectSameCurve(*parseOne(R"({"type": "catmull_rom", )" + p + "}"),
+                  *ct::makeCatmullRom(pts, 0.5));
   expectSameCurve(*parseOne(R"({"type": "catmull_rom", "alpha": 0, )" + p + "}"),
                   *ct::makeCatmullRom(pts, 0.0));
   expectSameCurve(*parseOne(R"({"type": "catmull_rom", "parameterization": "chordal", )" + p + "}"),
                   *ct::makeCatmullRom(pts, 1.0));
-  expectSameCurve(*parseOne(R"({"type": "catmull_rom", "parameterization": "uniform", "closed": true, )" + p + "}"),
-                  *ct::makeCatmullRom(pts, 0.0, true));
+  expectSameCurve(
+      *parseOne(R"({"type": "catmull_rom", "parameterization": "uniform", "closed": true, )" + p +
+                "}"),
+      *ct::makeCatmullRom(pts, 0.0, true));
 }
 
 TEST(CurveParser, TrajectoriesAreParameterisedByTime) {
@@ -209,9 +226,10 @@ TEST(CurveParser, TrajectoriesAreParameterisedByTime) {
 TEST(CurveParser, Presets) {
   auto c = parseOne(R"({"type": "circle", "center": [1, 2, 3], "circle_radius": 2})");
   expectSameCurve(*c, *ct::makeCircle(Vec3(1, 2, 3), 2.0));
-  expectNear(c->position(0.25), Vec3(1 + 2 * std::cos(0.5 * std::numbers::pi),
-                                     2 + 2 * std::sin(0.5 * std::numbers::pi), 3),
-             1e-12, "circle");
+  expectNear(
+      c->position(0.25),
+      Vec3(1 + 2 * std::cos(0.5 * std::numbers::pi), 2 + 2 * std::sin(0.5 * std::numbers::pi), 3),
+      1e-12, "circle");
   expectSameCurve(*parseOne(R"({"type": "circle", "normal": [0, 1, 0]})"),
                   *ct::makeCircle(Vec3(0), 1.0, Vec3(0, 1, 0)));
   expectSameCurve(*parseOne(R"({"type": "helix", "helix_radius": 0.5, "pitch": 0.2, "turns": 4})"),
@@ -285,7 +303,8 @@ TEST(CurveParser, TransformAppliesScaleRotateTranslate) {
   expectNear(c->position(0.0), Vec3(10, 2, 0), 1e-12, "p0");
   // (2,1,0) -> (4,2,0) -> (-2,4,0) -> (8,4,0).
   expectNear(c->position(1.0), Vec3(8, 4, 0), 1e-12, "p1");
-  auto r = parseOne(R"({"type": "bezier", "points": [[0,1,0],[0,0,1]], "transform": {"rotate": [90, 0, 0]}})");
+  auto r = parseOne(
+      R"({"type": "bezier", "points": [[0,1,0],[0,0,1]], "transform": {"rotate": [90, 0, 0]}})");
   // About x by 90 degrees: y -> z, z -> -y.
   expectNear(r->position(0.0), Vec3(0, 0, 1), 1e-12, "rx y");
   expectNear(r->position(1.0), Vec3(0, -1, 0), 1e-12, "rx z");
@@ -298,8 +317,8 @@ TEST(CurveParser, TwoDimensionalPointsHaveZeroZ) {
 }
 
 TEST(CurveParser, BareArrayOfCurvesIsAScene) {
-  const ct::SceneDesc s =
-      ct::parseScene(R"([{"type": "bezier", "points": [[0,0],[1,1]]}, {"type": "circle"}])", "c.json");
+  const ct::SceneDesc s = ct::parseScene(
+      R"([{"type": "bezier", "points": [[0,0],[1,1]]}, {"type": "circle"}])", "c.json");
   ASSERT_EQ(s.curves.size(), 2u);
   EXPECT_EQ(s.curves[1].name, "curve1");
   EXPECT_EQ(s.curves[1].loc.path, "/1");

@@ -30,9 +30,11 @@ TEST(ObjReader, ErrorsNameFileAndLine) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message("v 0 0 0\nv 1 0\n"), "bad.obj:2: a vertex needs 3 coordinates (`v x y z`), got 2");
+  EXPECT_EQ(message("v 0 0 0\nv 1 0\n"),
+            "bad.obj:2: a vertex needs 3 coordinates (`v x y z`), got 2");
   EXPECT_EQ(message("v 0 0 x\n"), "bad.obj:1: vertex coordinate `x` is not a finite number");
-  EXPECT_EQ(message("v 0 0 1e999\n"), "bad.obj:1: vertex coordinate `1e999` is not a finite number");
+  EXPECT_EQ(message("v 0 0 1e999\n"),
+            "bad.obj:1: vertex coordinate `1e999` is not a finite number");
   EXPECT_EQ(message("v 0 0 0\n\nf 1 2\n"), "bad.obj:3: a face needs at least 3 vertices, got 2");
   EXPECT_EQ(message("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"),
             "bad.obj:4: vertex index 4 is out of range (3 vertices so far)");

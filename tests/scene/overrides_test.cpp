@@ -12,18 +12,18 @@ const char* kScene = R"({
 }
 
 TEST(SceneOverride, ReplacesExistingValues) {
-  const ct::SceneDesc s = ct::parseScene(kScene, "s.json",
-                                         {{"/film/spp", "32"}, {"/film/resolution/1", "100"},
-                                          {"/curves/0/points/1", "[5, 6, 7]"}});
+  const ct::SceneDesc s = ct::parseScene(
+      kScene, "s.json",
+      {{"/film/spp", "32"}, {"/film/resolution/1", "100"}, {"/curves/0/points/1", "[5, 6, 7]"}});
   EXPECT_EQ(s.film.spp, 32);
   EXPECT_EQ(s.film.height, 100);
   EXPECT_EQ(s.curves[0].curve->position(1.0), Vec3(5, 6, 7));
 }
 
 TEST(SceneOverride, CreatesMissingMembers) {
-  const ct::SceneDesc s = ct::parseScene("{}", "s.json",
-                                         {{"/camera/fov", "25"}, {"/integrator/type", "ao"},
-                                          {"/materials/red/color", "[1, 0, 0]"}});
+  const ct::SceneDesc s = ct::parseScene(
+      "{}", "s.json",
+      {{"/camera/fov", "25"}, {"/integrator/type", "ao"}, {"/materials/red/color", "[1, 0, 0]"}});
   EXPECT_DOUBLE_EQ(s.camera.fov, 25);
   EXPECT_EQ(s.integrator.type, ct::IntegratorDesc::Type::Ao);  // not JSON -> a string
   ASSERT_EQ(s.materials.size(), 2u);
@@ -55,12 +55,14 @@ TEST(SceneOverride, OtherLocationsSurvive) {
       ct::test::parseError(kScene, {{"/film/spp", "8"}, {"/curves/0/raduis", "1"}});
   EXPECT_EQ(e.loc().path, "/curves/0/raduis");
   EXPECT_NE(e.detail().find("did you mean `radius`?"), std::string::npos);
-  const ct::SceneError f = ct::test::parseError(kScene, {{"/film/spp", "8"}, {"/film/resolution/0", "0"}});
+  const ct::SceneError f =
+      ct::test::parseError(kScene, {{"/film/spp", "8"}, {"/film/resolution/0", "0"}});
   EXPECT_EQ(f.loc().line, 0);
-  const ct::SceneError g = ct::test::parseError(
-      R"({"film": {"spp": 4}, "camera": {"fov": 500}})", {{"/film/spp", "8"}}, "s.json");
+  const ct::SceneError g = ct::test::parseError(R"({"film": {"spp": 4}, "camera": {"fov": 500}})",
+                                                {{"/film/spp", "8"}}, "s.json");
   EXPECT_EQ(g.loc().line, 1);
-  EXPECT_EQ(g.loc().column, ct::test::lineColOf(R"({"film": {"spp": 4}, "camera": {"fov": 500}})", "500").second);
+  EXPECT_EQ(g.loc().column,
+            ct::test::lineColOf(R"({"film": {"spp": 4}, "camera": {"fov": 500}})", "500").second);
 }
 
 TEST(SceneOverride, BadPointers) {

@@ -62,11 +62,13 @@ TEST(SceneErrors, DuplicateKeyIsAnError) {
 
 TEST(SceneErrors, UnknownKeySuggestsNearMiss) {
   const std::string text =
-      "{\"curves\": [\n  {\"type\": \"bezier\", \"points\": [[0, 0], [1, 1]],\n   \"raduis\": 0.1}\n]}";
+      "{\"curves\": [\n  {\"type\": \"bezier\", \"points\": [[0, 0], [1, 1]],\n   \"raduis\": "
+      "0.1}\n]}";
   const ct::SceneError e = parseError(text);
-  EXPECT_EQ(std::string(e.what()),
-            where(text, "\"raduis\"") +
-                "/curves/0/raduis: unknown key `raduis` in a `bezier` curve; did you mean `radius`?");
+  EXPECT_EQ(
+      std::string(e.what()),
+      where(text, "\"raduis\"") +
+          "/curves/0/raduis: unknown key `raduis` in a `bezier` curve; did you mean `radius`?");
   EXPECT_EQ(e.loc().path, "/curves/0/raduis");
 }
 
@@ -88,15 +90,20 @@ TEST(SceneErrors, TopLevelTypoSuggests) {
 TEST(SceneErrors, KeyOfAnotherCurveTypeDoesNotApply) {
   const ct::SceneError e =
       parseError(R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]], "alpha": 0.5}]})");
-  EXPECT_NE(std::string(e.what()).find("/curves/0/alpha: key `alpha` does not apply to a `bezier` curve"),
-            std::string::npos)
+  EXPECT_NE(
+      std::string(e.what()).find("/curves/0/alpha: key `alpha` does not apply to a `bezier` curve"),
+      std::string::npos)
       << e.what();
 }
 
 TEST(SceneErrors, UnknownCurveTypeSuggests) {
   const std::string text = R"({"curves": [{"type": "beizer", "points": [[0,0],[1,1]]}]})";
   const ct::SceneError e = parseError(text);
-  EXPECT_EQ(std::string(e.what()).rfind(where(text, "\"beizer\"") + "/curves/0/type: unknown curve type `beizer`; did you mean `bezier`?", 0), 0u)
+  EXPECT_EQ(std::string(e.what()).rfind(
+                where(text, "\"beizer\"") +
+                    "/curves/0/type: unknown curve type `beizer`; did you mean `bezier`?",
+                0),
+            0u)
       << e.what();
 }
 
@@ -108,7 +115,8 @@ TEST(SceneErrors, MissingTypeListsTypes) {
 }
 
 TEST(SceneErrors, MissingRequiredKey) {
-  const ct::SceneError e = parseError(R"({"curves": [{"type": "hermite", "points": [[0,0],[1,1]]}]})");
+  const ct::SceneError e =
+      parseError(R"({"curves": [{"type": "hermite", "points": [[0,0],[1,1]]}]})");
   EXPECT_NE(std::string(e.what()).find(
                 "/curves/0: missing key `tangents` (required for a `hermite` curve)"),
             std::string::npos)
@@ -125,10 +133,11 @@ TEST(SceneErrors, WrongTypeNamesExpectedType) {
   EXPECT_NE(std::string(parseError(R"({"curves": {}})").what())
                 .find("/curves: expected an array, got an object"),
             std::string::npos);
-  EXPECT_NE(std::string(parseError(R"({"curves": [{"type": "bezier", "points": [[0,0],[1]]}]})")
-                            .what())
-                .find("/curves/0/points/1: expected a point [x, y] or [x, y, z], got an array of 1 element"),
-            std::string::npos);
+  EXPECT_NE(
+      std::string(parseError(R"({"curves": [{"type": "bezier", "points": [[0,0],[1]]}]})").what())
+          .find("/curves/0/points/1: expected a point [x, y] or [x, y, z], got an array of 1 "
+                "element"),
+      std::string::npos);
   EXPECT_NE(std::string(parseError(R"({"film": {"spp": 2.5}})").what())
                 .find("/film/spp: expected an integer, got the number 2.5"),
             std::string::npos);
@@ -156,7 +165,8 @@ TEST(SceneErrors, CurveLibraryErrorsMapToTheArgumentsJsonPath) {
         R"({"curves": [{"type": "lagrange", "points": [[0,0],[1,1],[2,0]], "params": [0, 0.5, 0.5]}]})";
     const ct::SceneError e = parseError(text);
     EXPECT_EQ(e.loc().path, "/curves/0/params");
-    EXPECT_EQ(std::string(e.what()).rfind(where(text, "[0, 0.5, 0.5]") + "/curves/0/params: ", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind(where(text, "[0, 0.5, 0.5]") + "/curves/0/params: ", 0),
+              0u)
         << e.what();
     EXPECT_NE(e.detail().find("t_1 and t_2"), std::string::npos) << e.detail();
   }
@@ -189,8 +199,8 @@ TEST(SceneErrors, CurveLibraryErrorsMapToTheArgumentsJsonPath) {
   }
   // Piecewise Bezier with a count that does not fit the degree.
   {
-    const ct::SceneError e =
-        parseError(R"({"curves": [{"type": "bezier", "degree": 3, "points": [[0,0],[1,0],[2,0],[3,0],[4,0]]}]})");
+    const ct::SceneError e = parseError(
+        R"({"curves": [{"type": "bezier", "degree": 3, "points": [[0,0],[1,0],[2,0],[3,0],[4,0]]}]})");
     EXPECT_EQ(e.loc().path, "/curves/0/points") << e.what();
   }
 }
@@ -219,19 +229,23 @@ TEST(SceneErrors, LimitsFailEarly) {
   EXPECT_NE(std::string(parseError(R"({"film": {"spp": 1e9}})").what())
                 .find("/film/spp: must be between 1 and 65536"),
             std::string::npos);
-  EXPECT_NE(std::string(parseError(R"({"film": {"spp": 0}})").what()).find("/film/spp: must be between 1"),
+  EXPECT_NE(std::string(parseError(R"({"film": {"spp": 0}})").what())
+                .find("/film/spp: must be between 1"),
             std::string::npos);
   // A single Bezier of degree 100 is refused before any allocation for it.
   std::string points = "[";
-  for (int i = 0; i <= 100; ++i) points += std::string(i ? "," : "") + "[" + std::to_string(i) + ",0]";
+  for (int i = 0; i <= 100; ++i)
+    points += std::string(i ? "," : "") + "[" + std::to_string(i) + ",0]";
   points += "]";
-  const ct::SceneError e = parseError(R"({"curves": [{"type": "bezier", "points": )" + points + "}]}");
+  const ct::SceneError e =
+      parseError(R"({"curves": [{"type": "bezier", "points": )" + points + "}]}");
   EXPECT_EQ(e.loc().path, "/curves/0/points");
   EXPECT_NE(e.detail().find("would have degree 100"), std::string::npos) << e.detail();
-  EXPECT_NE(std::string(parseError(R"({"curves": [{"type": "bezier", "points": [[1e13, 0], [0, 0]]}]})")
-                            .what())
-                .find("/curves/0/points/0/0: must be between"),
-            std::string::npos);
+  EXPECT_NE(
+      std::string(
+          parseError(R"({"curves": [{"type": "bezier", "points": [[1e13, 0], [0, 0]]}]})").what())
+          .find("/curves/0/points/0/0: must be between"),
+      std::string::npos);
 }
 
 TEST(SceneErrors, RadiusCountMustFitTheCurve) {
@@ -269,7 +283,8 @@ TEST(SceneErrors, DuplicateCurveNames) {
     {"type": "bezier", "name": "a", "points": [[0,0],[1,1]]},
     {"type": "bezier", "name": "a", "points": [[0,0],[1,1]]}]})");
   EXPECT_EQ(e.loc().path, "/curves/1/name");
-  EXPECT_NE(e.detail().find("duplicate curve name `a` (also used by /curves/0)"), std::string::npos);
+  EXPECT_NE(e.detail().find("duplicate curve name `a` (also used by /curves/0)"),
+            std::string::npos);
 }
 
 TEST(SceneErrors, CameraGeometryChecks) {
@@ -286,7 +301,8 @@ TEST(SceneErrors, CameraGeometryChecks) {
 
 TEST(SceneErrors, LightKeysPerType) {
   const ct::SceneError e = parseError(R"({"lights": [{"type": "point", "direction": [0,1,0]}]})");
-  EXPECT_NE(std::string(e.what()).find("/lights/0/direction: key `direction` does not apply to a `point` light"),
+  EXPECT_NE(std::string(e.what()).find(
+                "/lights/0/direction: key `direction` does not apply to a `point` light"),
             std::string::npos)
       << e.what();
   EXPECT_NE(std::string(parseError(R"({"lights": [{"type": "spot"}]})").what())
@@ -330,5 +346,6 @@ TEST(SceneErrors, BadObjMeshNamesFileAndLine) {
 
 TEST(SceneErrors, RootMustBeObjectOrArray) {
   const ct::SceneError e = parseError("42");
-  EXPECT_EQ(std::string(e.what()), "scene.json:1:1: expected a scene object (or an array of curves), got the number 42");
+  EXPECT_EQ(std::string(e.what()),
+            "scene.json:1:1: expected a scene object (or an array of curves), got the number 42");
 }

@@ -78,7 +78,9 @@ TEST(SceneParser, GreyBackgroundAndSkyBackground) {
   // Without a type, a background object is a sky.
   EXPECT_EQ(ct::parseScene(R"({"background": {"zenith_color": 0.5}})", "s.json").lights.at(0).type,
             ct::LightDesc::Type::Sky);
-  EXPECT_NE(ct::test::parseError(R"({"background": {"type": "point"}})").detail().find("`sky` or `environment`"),
+  EXPECT_NE(ct::test::parseError(R"({"background": {"type": "point"}})")
+                .detail()
+                .find("`sky` or `environment`"),
             std::string::npos);
 }
 

@@ -7,9 +7,9 @@
 TEST(Suggest, EditDistanceKnownValues) {
   EXPECT_EQ(ct::editDistance("", ""), 0u);
   EXPECT_EQ(ct::editDistance("radius", "radius"), 0u);
-  EXPECT_EQ(ct::editDistance("radiu", "radius"), 1u);     // deletion
-  EXPECT_EQ(ct::editDistance("raduis", "radius"), 1u);    // adjacent transposition
-  EXPECT_EQ(ct::editDistance("kitten", "sitting"), 3u);   // the classic example
+  EXPECT_EQ(ct::editDistance("radiu", "radius"), 1u);    // deletion
+  EXPECT_EQ(ct::editDistance("raduis", "radius"), 1u);   // adjacent transposition
+  EXPECT_EQ(ct::editDistance("kitten", "sitting"), 3u);  // the classic example
   EXPECT_EQ(ct::editDistance("abc", ""), 3u);
   EXPECT_EQ(ct::editDistance("flaw", "lawn"), 2u);
 }

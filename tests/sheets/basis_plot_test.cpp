@@ -63,17 +63,21 @@ TEST(BasisPlot, BernsteinCurvesAreTheBernsteinPolynomials) {
 TEST(BasisPlot, LagrangeCurvesAreTheProductFormulaWithEquidistantNodes) {
   for (int n = 1; n <= 8; ++n) {
     SCOPED_TRACE(n);
-    expectCurves(BasisPlotType::Lagrange, n, static_cast<std::size_t>(n) + 1, [n](int i, double t) {
-      double p = 1.0;
-      for (int j = 0; j <= n; ++j)
-        if (j != i) p *= (t - static_cast<double>(j) / n) / (static_cast<double>(i - j) / n);
-      return p;
-    }, 1e-9);
+    expectCurves(
+        BasisPlotType::Lagrange, n, static_cast<std::size_t>(n) + 1,
+        [n](int i, double t) {
+          double p = 1.0;
+          for (int j = 0; j <= n; ++j)
+            if (j != i) p *= (t - static_cast<double>(j) / n) / (static_cast<double>(i - j) / n);
+          return p;
+        },
+        1e-9);
   }
 }
 
 TEST(BasisPlot, HermiteCurvesAreTheLecturesH0ToH3) {
-  // Geometry (p0, p1, s0, s1): H0 = 2t^3 - 3t^2 + 1, H1 = -2t^3 + 3t^2, H2 = t^3 - 2t^2 + t, H3 = t^3 - t^2.
+  // Geometry (p0, p1, s0, s1): H0 = 2t^3 - 3t^2 + 1, H1 = -2t^3 + 3t^2, H2 = t^3 - 2t^2 + t, H3 =
+  // t^3 - t^2.
   expectCurves(BasisPlotType::Hermite, 3, 4, [](int i, double t) {
     const double t2 = t * t, t3 = t2 * t;
     const double h[4] = {2 * t3 - 3 * t2 + 1, -2 * t3 + 3 * t2, t3 - 2 * t2 + t, t3 - t2};
@@ -84,8 +88,8 @@ TEST(BasisPlot, HermiteCurvesAreTheLecturesH0ToH3) {
 TEST(BasisPlot, CatmullRomCurvesAreTheLecturesBlendingFunctions) {
   expectCurves(BasisPlotType::CatmullRom, 3, 4, [](int i, double t) {
     const double t2 = t * t, t3 = t2 * t;
-    const double b[4] = {0.5 * (-t + 2 * t2 - t3), 0.5 * (2 - 5 * t2 + 3 * t3), 0.5 * (t + 4 * t2 - 3 * t3),
-                         0.5 * (-t2 + t3)};
+    const double b[4] = {0.5 * (-t + 2 * t2 - t3), 0.5 * (2 - 5 * t2 + 3 * t3),
+                         0.5 * (t + 4 * t2 - 3 * t3), 0.5 * (-t2 + t3)};
     return b[i];
   });
 }
@@ -93,8 +97,8 @@ TEST(BasisPlot, CatmullRomCurvesAreTheLecturesBlendingFunctions) {
 TEST(BasisPlot, CubicUniformBSplineCurvesAreTheLecturesBlendingFunctions) {
   expectCurves(BasisPlotType::BSpline, 3, 4, [](int i, double t) {
     const double t2 = t * t, t3 = t2 * t;
-    const double b[4] = {(1 - t) * (1 - t) * (1 - t) / 6, (3 * t3 - 6 * t2 + 4) / 6, (-3 * t3 + 3 * t2 + 3 * t + 1) / 6,
-                         t3 / 6};
+    const double b[4] = {(1 - t) * (1 - t) * (1 - t) / 6, (3 * t3 - 6 * t2 + 4) / 6,
+                         (-3 * t3 + 3 * t2 + 3 * t + 1) / 6, t3 / 6};
     return b[i];
   });
 }
@@ -102,8 +106,9 @@ TEST(BasisPlot, CubicUniformBSplineCurvesAreTheLecturesBlendingFunctions) {
 TEST(BasisPlot, UniformBSplineOfAnyDegreeIsTheShiftedCardinalBSpline) {
   for (int n = 1; n <= 5; ++n) {
     SCOPED_TRACE(n);
-    expectCurves(BasisPlotType::BSpline, n, static_cast<std::size_t>(n) + 1,
-                 [n](int i, double t) { return cardinalBSpline(n, t + n - i); }, 1e-10);
+    expectCurves(
+        BasisPlotType::BSpline, n, static_cast<std::size_t>(n) + 1,
+        [n](int i, double t) { return cardinalBSpline(n, t + n - i); }, 1e-10);
   }
 }
 
@@ -112,7 +117,8 @@ TEST(BasisPlot, DegreesOutsideEachBasisAreRejected) {
   EXPECT_THROW(ct::blendingFunctionCurves(BasisPlotType::CatmullRom, 2), std::invalid_argument);
   EXPECT_THROW(ct::blendingFunctionCurves(BasisPlotType::BSpline, 6), std::invalid_argument);
   EXPECT_THROW(ct::blendingFunctionCurves(BasisPlotType::Lagrange, 0), std::invalid_argument);
-  EXPECT_THROW(ct::blendingFunctionCurves(BasisPlotType::Bezier, ct::kMaxPlotDegree + 1), std::invalid_argument);
+  EXPECT_THROW(ct::blendingFunctionCurves(BasisPlotType::Bezier, ct::kMaxPlotDegree + 1),
+               std::invalid_argument);
   EXPECT_NO_THROW(ct::blendingFunctionCurves(BasisPlotType::Bezier, ct::kMaxPlotDegree));
   EXPECT_THROW(ct::parseBasisPlotType("bezir"), std::invalid_argument);
   EXPECT_EQ(ct::parseBasisPlotType("catmull_rom"), BasisPlotType::CatmullRom);
@@ -173,18 +179,27 @@ TEST(BasisPlot, ValueRangeCoversNegativeLagrangeLobes) {
   o.type = BasisPlotType::Lagrange;
   o.degree = 6;
   const ct::BasisPlot plot = ct::makeBasisPlot(o);
-  // L_1 of degree 6 with nodes j/6 reaches about -1.2 near t = 0.06 (the product formula).
-  double lo = 0.0;
-  for (int s = 0; s <= 600; ++s) {
-    const double t = s / 600.0;
-    double p = 1.0;
-    for (int j = 0; j <= 6; ++j)
-      if (j != 1) p *= (t - j / 6.0) / ((1 - j) / 6.0);
-    lo = std::min(lo, p);
+  // With nodes j/6, L_2 and L_4 dip to about -1.21 and L_1, L_5 rise to about 1.36 (product
+  // formula).
+  double lo = 0.0, hi = 0.0;
+  for (int i = 0; i <= 6; ++i) {
+    for (int s = 0; s <= 600; ++s) {
+      const double t = s / 600.0;
+      double p = 1.0;
+      for (int j = 0; j <= 6; ++j)
+        if (j != i) p *= (t - j / 6.0) / ((i - j) / 6.0);
+      lo = std::min(lo, p);
+      hi = std::max(hi, p);
+    }
   }
-  EXPECT_LT(lo, -1.0);
+  EXPECT_LT(lo, -1.2);
+  EXPECT_GT(hi, 1.35);
   EXPECT_LE(plot.valueMin, lo);
-  EXPECT_THROW(ct::makeBasisPlot({BasisPlotType::Bezier, 3, 16, 16, 4, true}), std::invalid_argument);
+  EXPECT_GE(plot.valueMax, hi);
+  EXPECT_GT(plot.valueMin, lo - 0.5);  // widened to a tick step, not beyond
+  EXPECT_LT(plot.valueMax, hi + 0.5);
+  EXPECT_THROW(ct::makeBasisPlot({BasisPlotType::Bezier, 3, 15, 40, 4, true}),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // Sharding: every input lands in exactly one shard for any N, shards are balanced,
 // and the partition does not depend on the order the inputs were given in.
 
-#include "scene/batch_manifest.h"
 #include "scene/batch_shard.h"
+#include "scene/batch_manifest.h"
 #include "scene/scene_parser.h"
 
 #include <gtest/gtest.h>
@@ -28,17 +28,18 @@ TEST(BatchShard, EveryPositionIsInExactlyOneShard) {
           ++seen[k];
         }
       }
-      for (std::size_t k = 0; k < count; ++k) EXPECT_EQ(seen[k], 1) << "count " << count << " n " << n << " k " << k;
+      for (std::size_t k = 0; k < count; ++k)
+        EXPECT_EQ(seen[k], 1) << "count " << count << " n " << n << " k " << k;
       EXPECT_LE(largest - smallest, 1u) << "count " << count << " n " << n;
     }
   }
 }
 
 TEST(BatchShard, CanonicalOrderIgnoresGivenOrderAndSpelling) {
-  std::vector<std::string> inputs = {"scenes/b.json", "scenes/a.json", "./scenes/c.json", "scenes/a.json",
-                                     "scenes/d.json", "scenes/../scenes/e.json"};
-  const std::vector<std::string> expected = {"scenes/a.json", "scenes/b.json", "scenes/c.json", "scenes/d.json",
-                                             "scenes/e.json"};
+  std::vector<std::string> inputs = {"scenes/b.json", "scenes/a.json", "./scenes/c.json",
+                                     "scenes/a.json", "scenes/d.json", "scenes/../scenes/e.json"};
+  const std::vector<std::string> expected = {"scenes/a.json", "scenes/b.json", "scenes/c.json",
+                                             "scenes/d.json", "scenes/e.json"};
   std::mt19937 rng(7);
   for (int trial = 0; trial < 10; ++trial) {
     std::shuffle(inputs.begin(), inputs.end(), rng);
@@ -70,25 +71,34 @@ TEST(BatchShard, ReadsSlurmAndKubernetesEnvironments) {
   EXPECT_EQ(s->index, 3);
   EXPECT_EQ(s->count, 4);
   // --array=1-4: task ids 1..4 are shards 0..3.
-  s = fromEnv({{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_COUNT", "4"}, {"SLURM_ARRAY_TASK_MIN", "1"}});
+  s = fromEnv({{"SLURM_ARRAY_TASK_ID", "1"},
+               {"SLURM_ARRAY_TASK_COUNT", "4"},
+               {"SLURM_ARRAY_TASK_MIN", "1"}});
   EXPECT_EQ(s->index, 0);
   // --array=0-6:2: ids 0, 2, 4, 6 are shards 0..3.
-  s = fromEnv({{"SLURM_ARRAY_TASK_ID", "4"}, {"SLURM_ARRAY_TASK_COUNT", "4"}, {"SLURM_ARRAY_TASK_MIN", "0"},
+  s = fromEnv({{"SLURM_ARRAY_TASK_ID", "4"},
+               {"SLURM_ARRAY_TASK_COUNT", "4"},
+               {"SLURM_ARRAY_TASK_MIN", "0"},
                {"SLURM_ARRAY_TASK_STEP", "2"}});
   EXPECT_EQ(s->index, 2);
   s = fromEnv({{"JOB_COMPLETION_INDEX", "1"}, {"CURVETRACE_SHARD_COUNT", "3"}});
   EXPECT_EQ(s->index, 1);
   EXPECT_EQ(s->count, 3);
   // Slurm wins when both are set (a Slurm job inside a pod is still a Slurm task).
-  s = fromEnv({{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_COUNT", "2"}, {"JOB_COMPLETION_INDEX", "1"},
+  s = fromEnv({{"SLURM_ARRAY_TASK_ID", "0"},
+               {"SLURM_ARRAY_TASK_COUNT", "2"},
+               {"JOB_COMPLETION_INDEX", "1"},
                {"CURVETRACE_SHARD_COUNT", "2"}});
   EXPECT_EQ(s->index, 0);
 
   EXPECT_THROW(fromEnv({{"SLURM_ARRAY_TASK_ID", "1"}}), std::invalid_argument);
-  EXPECT_THROW(fromEnv({{"SLURM_ARRAY_TASK_ID", "4"}, {"SLURM_ARRAY_TASK_COUNT", "4"}}), std::invalid_argument);
+  EXPECT_THROW(fromEnv({{"SLURM_ARRAY_TASK_ID", "4"}, {"SLURM_ARRAY_TASK_COUNT", "4"}}),
+               std::invalid_argument);
   EXPECT_THROW(fromEnv({{"JOB_COMPLETION_INDEX", "0"}}), std::invalid_argument);
-  EXPECT_THROW(fromEnv({{"JOB_COMPLETION_INDEX", "2"}, {"CURVETRACE_SHARD_COUNT", "2"}}), std::invalid_argument);
-  EXPECT_THROW(fromEnv({{"JOB_COMPLETION_INDEX", "x"}, {"CURVETRACE_SHARD_COUNT", "2"}}), std::invalid_argument);
+  EXPECT_THROW(fromEnv({{"JOB_COMPLETION_INDEX", "2"}, {"CURVETRACE_SHARD_COUNT", "2"}}),
+               std::invalid_argument);
+  EXPECT_THROW(fromEnv({{"JOB_COMPLETION_INDEX", "x"}, {"CURVETRACE_SHARD_COUNT", "2"}}),
+               std::invalid_argument);
 }
 
 TEST(BatchManifest, RoundTripsThroughJson) {

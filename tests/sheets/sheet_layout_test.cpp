@@ -80,13 +80,15 @@ TEST(SheetLayout, CellsFormAGridOfEqualStepsAndNothingOverlaps) {
   EXPECT_EQ(L.height, L.captions[5].y + L.captions[5].height + 10);
 
   std::vector<ct::PixelRect> all = {L.title};
-  for (const auto& v : {L.columnHeaders, L.rowHeaders, L.cells, L.captions}) all.insert(all.end(), v.begin(), v.end());
+  for (const auto& v : {L.columnHeaders, L.rowHeaders, L.cells, L.captions})
+    all.insert(all.end(), v.begin(), v.end());
   for (std::size_t i = 0; i < all.size(); ++i) {
     EXPECT_GE(all[i].x, 0);
     EXPECT_GE(all[i].y, 0);
     EXPECT_LE(all[i].x + all[i].width, L.width);
     EXPECT_LE(all[i].y + all[i].height, L.height);
-    for (std::size_t j = i + 1; j < all.size(); ++j) EXPECT_FALSE(overlaps(all[i], all[j])) << i << " " << j;
+    for (std::size_t j = i + 1; j < all.size(); ++j)
+      EXPECT_FALSE(overlaps(all[i], all[j])) << i << " " << j;
   }
 }
 
@@ -128,7 +130,8 @@ TEST(SheetLayout, ComposedSheetHasCellsInPlaceAndTextOnlyInItsBands) {
     im.height = 40;
     im.channels = {"R", "G", "B"};
     im.pixels.clear();
-    for (int p = 0; p < 60 * 40; ++p) im.pixels.insert(im.pixels.end(), {(k % 3) / 2.0f, static_cast<float>(k / 3), 0.5f});
+    for (int p = 0; p < 60 * 40; ++p)
+      im.pixels.insert(im.pixels.end(), {(k % 3) / 2.0f, static_cast<float>(k / 3), 0.5f});
     cells[static_cast<std::size_t>(k)] = &im;
   }
   const ct::Image sheet = ct::composeSheet(L, c, s, cells, ct::SheetColorSpace::Display);
@@ -242,7 +245,8 @@ TEST(Text, DrawsInsideTheMeasuredBoxAtEveryAlignment) {
         EXPECT_LE(x, k.left + box.width + 1);
         EXPECT_GE(y, k.top - 1);
         EXPECT_LE(y, k.top + box.height + 1);
-        EXPECT_FLOAT_EQ(img.at(x, y, 3), img.at(x, y, 0));  // alpha follows coverage over a transparent image
+        EXPECT_FLOAT_EQ(img.at(x, y, 3),
+                        img.at(x, y, 0));  // alpha follows coverage over a transparent image
       }
     }
     EXPECT_GT(count, 100);
@@ -258,9 +262,10 @@ TEST(Text, SubscriptsSitLowerAndNonAsciiBecomesQuestionMarks) {
   EXPECT_GT(b0.width, b.width);
   EXPECT_GT(b0.y + b0.height, b.y + b.height);  // the subscript reaches below the baseline
   EXPECT_LT(b0.width, plain.width + 3);         // smaller digit
-  EXPECT_EQ(ct::measureText("b_{0}", {20, {1, 1, 1}, ""}).width, ct::measureText("b_{0}", {20, {1, 1, 1}, ""}).width);
-  EXPECT_GT(ct::measureText("b_{0}", {20, {1, 1, 1}, ""}).width, b0.width);  // markup drawn literally when off
-  EXPECT_EQ(ct::measureText("\xC3\xA9", {20, {1, 1, 1}, ""}).width, ct::measureText("?", {20, {1, 1, 1}, ""}).width);
+  EXPECT_GT(ct::measureText("b_{0}", {20, {1, 1, 1}, ""}).width,
+            b0.width);  // markup drawn literally when off
+  EXPECT_EQ(ct::measureText("\xC3\xA9", {20, {1, 1, 1}, ""}).width,
+            ct::measureText("?", {20, {1, 1, 1}, ""}).width);
   EXPECT_THROW(ct::measureText("x", {20, {1, 1, 1}, "/no/such/font.ttf"}), ct::ImageError);
 }
 

@@ -56,7 +56,7 @@ TEST(SheetParser, MergePatchFollowsRfc7386NullDeletesAndArraysAreReplaced) {
                           {"type": "bezier", "points": [[0, 1], [1, 3]]}]}}
   ])"));
   EXPECT_EQ(s.cells[0].scene.film.spp, ct::FilmDesc{}.spp);  // deleted: back to the default
-  ASSERT_EQ(s.cells[1].scene.curves.size(), 2u);              // the array is replaced, not merged
+  ASSERT_EQ(s.cells[1].scene.curves.size(), 2u);             // the array is replaced, not merged
   EXPECT_EQ(s.cells[1].scene.curves[0].curve->kind(), "bezier");
   EXPECT_EQ(s.cells[1].scene.curves[1].curve->position(1.0), ct::Vec3(1, 3, 0));
 }
@@ -66,7 +66,8 @@ TEST(SheetParser, SetPointersApplyAfterTheSheetAndCellPatches) {
     {"set": {"/curves/0/type": "bezier"}},
     {"patch": {"background": [1, 1, 1]}, "set": {"/background": [0.5, 0.5, 0.5]}},
     {}
-  ])", R"(  "patch": {"background": [0, 0, 1]},
+  ])",
+                                          R"(  "patch": {"background": [0, 0, 1]},
 )"));
   EXPECT_EQ(s.cells[0].scene.curves[0].curve->kind(), "bezier");
   EXPECT_EQ(s.cells[0].scene.background, ct::Vec3(0, 0, 1));        // the sheet's patch
@@ -78,7 +79,8 @@ TEST(SheetParser, SetPointersApplyAfterTheSheetAndCellPatches) {
 TEST(SheetParser, CellsArePlacedRowMajorOrWhereTheySay) {
   const ct::SheetDesc s = parse(sheetWith(R"([
     {"name": "a"}, {"name": "b", "row": 0, "column": 0}, {"name": "c"}, {"name": "d", "row": 2, "column": 1}
-  ])", R"(  "columns": ["left", "right"],
+  ])",
+                                          R"(  "columns": ["left", "right"],
 )"));
   EXPECT_EQ(s.columns, 2);
   EXPECT_EQ(s.rows, 3);
@@ -98,7 +100,8 @@ TEST(SheetParser, CellsArePlacedRowMajorOrWhereTheySay) {
 }
 
 TEST(SheetParser, CellSizeBecomesEachCellsFilmAndOverridesWin) {
-  const std::string text = sheetWith(R"([{}, {"plot": {"type": "hermite"}}])", R"(  "cell_size": [100, 60],
+  const std::string text =
+      sheetWith(R"([{}, {"plot": {"type": "hermite"}}])", R"(  "cell_size": [100, 60],
 )");
   const ct::SheetDesc s = parse(text);
   for (const ct::SheetCellDesc& c : s.cells) {
@@ -146,17 +149,23 @@ TEST(SheetParser, ErrorsNameTheSheetLineAndCell) {
   EXPECT_NE(bad.find("cell (row 0, column 1)"), std::string::npos) << bad;
   EXPECT_NE(bad.find("/curves/0"), std::string::npos) << bad;
 
-  EXPECT_NE(errorOf(sheetWith(R"([{"row": 0, "column": 0}, {"row": 0, "column": 0}])")).find("two cells at row 0"),
+  EXPECT_NE(errorOf(sheetWith(R"([{"row": 0, "column": 0}, {"row": 0, "column": 0}])"))
+                .find("two cells at row 0"),
             std::string::npos);
-  EXPECT_NE(errorOf(sheetWith(R"([{"row": 0, "column": 5}])", "  \"columns\": 2,\n")).find("outside"),
+  EXPECT_NE(
+      errorOf(sheetWith(R"([{"row": 0, "column": 5}])", "  \"columns\": 2,\n")).find("outside"),
+      std::string::npos);
+  EXPECT_NE(errorOf(sheetWith(R"([{"row": 1}])")).find("both `row` and `column`"),
             std::string::npos);
-  EXPECT_NE(errorOf(sheetWith(R"([{"row": 1}])")).find("both `row` and `column`"), std::string::npos);
   EXPECT_NE(errorOf(sheetWith(R"([{"plot": {"type": "hermite"}, "patch": {}}])")).find("plot cell"),
             std::string::npos);
-  EXPECT_NE(errorOf(sheetWith(R"([{"plot": {"type": "hermite", "degree": 4}}])")).find("degree is 3"),
+  EXPECT_NE(
+      errorOf(sheetWith(R"([{"plot": {"type": "hermite", "degree": 4}}])")).find("degree is 3"),
+      std::string::npos);
+  EXPECT_NE(errorOf(sheetWith(R"([{"name": "x"}, {"name": "x"}])")).find("two cells are named"),
             std::string::npos);
-  EXPECT_NE(errorOf(sheetWith(R"([{"name": "x"}, {"name": "x"}])")).find("two cells are named"), std::string::npos);
-  EXPECT_NE(errorOf(sheetWith(R"([{"name": "../up"}])")).find("plain file name"), std::string::npos);
+  EXPECT_NE(errorOf(sheetWith(R"([{"name": "../up"}])")).find("plain file name"),
+            std::string::npos);
   EXPECT_NE(errorOf(sheetWith("[{}]", "  \"colums\": 2,\n")).find("colums"), std::string::npos);
   EXPECT_NE(errorOf("{\"cells\": [{}]}").find("missing key `base`"), std::string::npos);
 }
@@ -181,7 +190,8 @@ class SheetFiles : public ::testing::Test {
 
 TEST_F(SheetFiles, BaseFileIsFoundBesideTheSheetAndIsADependency) {
   const std::string base = write("scenes/base.json", kBase);
-  const std::string sheet = write("scenes/sheet.json", R"({"base": "base.json", "cells": [{}, {"set": {"/film/spp": 3}}]})");
+  const std::string sheet = write(
+      "scenes/sheet.json", R"({"base": "base.json", "cells": [{}, {"set": {"/film/spp": 3}}]})");
   EXPECT_TRUE(ct::isSheetFile(sheet));
   EXPECT_FALSE(ct::isSheetFile(base));
   const ct::SheetDesc s = ct::loadSheet(sheet);
@@ -195,9 +205,9 @@ TEST_F(SheetFiles, BaseFileIsFoundBesideTheSheetAndIsADependency) {
 }
 
 TEST(SheetParser, ParsePatchedSceneAppliesPatchesInOrder) {
-  const ct::SceneDesc d = ct::parsePatchedScene(kBase, "base.json",
-                                                {R"({"background": [1, 1, 1], "film": {"spp": 2}})",
-                                                 R"({"background": [0, 0, 0.5]})"});
+  const ct::SceneDesc d = ct::parsePatchedScene(
+      kBase, "base.json",
+      {R"({"background": [1, 1, 1], "film": {"spp": 2}})", R"({"background": [0, 0, 0.5]})"});
   EXPECT_EQ(d.background, ct::Vec3(0, 0, 0.5));
   EXPECT_EQ(d.film.spp, 2);
   EXPECT_EQ(d.film.width, 64);
