@@ -150,6 +150,42 @@ TEST(RenderImage, FurnaceWhiteDiffuseUnderWhiteSkyIsOne) {
   EXPECT_LT(maxZ, 5.0);
 }
 
+TEST(RenderImage, FurnaceUnderAConstantEnvironmentMapIsOne) {
+  // The same furnace with the uniform white world given as a lat-long image: checks
+  // reading the map, its importance sampling and the MIS weights against BSDF sampling.
+  const std::filesystem::path dir = std::filesystem::path(CT_BINARY_DIR) / "render-test-out";
+  std::filesystem::create_directories(dir);
+  Image env;
+  env.width = 16;
+  env.height = 8;
+  env.channels = {"R", "G", "B"};
+  env.pixels.assign(16 * 8 * 3, 1.0f);
+  const std::string envPath = (dir / "white_env.exr").string();
+  writeImage(envPath, env);
+  SceneDesc s = orthoScene(24, 24, 3.0, 16);
+  s.integrator.type = IntegratorDesc::Type::Path;
+  s.integrator.maxDepth = 64;
+  LightDesc light;
+  light.type = LightDesc::Type::Environment;
+  light.file = envPath;
+  light.rotation = 30.0;
+  s.lights.push_back(light);
+  ObjectDesc sphere;
+  sphere.radius = 1.0;
+  s.objects.push_back(sphere);
+  const RenderResult res = buildAndRender(s);
+  double sum = 0.0;
+  for (int y = 0; y < 24; ++y) {
+    for (int x = 0; x < 24; ++x) {
+      const PixelValue& p = res.film.at(x, y);
+      EXPECT_NEAR(p.color.y, 1.0f, 5.0f * std::sqrt(p.variance.y) + 1e-3f) << x << "," << y;
+      sum += p.color.y;
+    }
+  }
+  EXPECT_NEAR(sum / (24 * 24), 1.0, 0.01);
+  EXPECT_EQ(res.film.at(12, 12).alpha, 1.0f);  // the sphere is really there
+}
+
 TEST(RenderImage, AmbientOcclusionNextToASphereMatchesTheCapFormula) {
   // A point on a plane at distance d from where a sphere of radius R touches it sees the
   // sphere as a cap of half-angle a with sin a = R / sqrt(d^2 + R^2), lowest point on the
