@@ -77,6 +77,7 @@ void writeOutputImage(const std::string& path, const Image& image,
                       const std::vector<std::pair<std::string, std::string>>& metadata,
                       bool halfFloat = true);
 
+/// How renderSheetTo renders.
 struct SheetRenderOptions {
   int threads = 0;  ///< total budget; 0 = all cores
   std::string

@@ -31,6 +31,7 @@ struct SheetContent {
   std::vector<std::string> captions;       ///< row-major, rows * columns entries (or empty)
 };
 
+/// Sizes (pixels), colours and font of a sheet.
 struct SheetStyle {
   int cellWidth = 320;  ///< pixels
   int cellHeight = 240;

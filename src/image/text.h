@@ -19,9 +19,12 @@ namespace ct {
 /// Where DejaVu Sans is installed on Debian (package fonts-dejavu-core).
 inline constexpr const char* kDefaultFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
+/// Which point of the ink box sits at the anchor, horizontally and vertically.
 enum class TextAlignX { Left, Center, Right };
+/// Baseline: the anchor is on the text's baseline at its left end.
 enum class TextAlignY { Top, Center, Bottom, Baseline };
 
+/// Font, size and colour of a piece of text.
 struct TextStyle {
   int size = 16;                                 ///< nominal font height in pixels
   std::array<float, 3> color{0.0f, 0.0f, 0.0f};  ///< in the image's own colour space

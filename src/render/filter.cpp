@@ -14,7 +14,7 @@ constexpr int kGuideSize = 256;   // entries of the guide table
 }
 
 PixelFilter2D::PixelFilter2D(PixelFilter type, double radius)
-    : m_type(type), m_radius(type == PixelFilter::Box ? 0.5f : static_cast<float>(radius)) {
+    : m_type(type), m_radius(static_cast<float>(radius)) {
   if (!(m_radius > 0.0f)) {
     throw std::invalid_argument("film: filter radius must be positive, got " + std::to_string(radius));
   }
@@ -71,7 +71,7 @@ float PixelFilter2D::evaluate1D(float x) const {
 glm::vec2 PixelFilter2D::sample(glm::vec2 u, float& weight) const {
   if (m_type == PixelFilter::Box) {
     weight = 1.0f;
-    return {u.x - 0.5f, u.y - 0.5f};
+    return {(2.0f * u.x - 1.0f) * m_radius, (2.0f * u.y - 1.0f) * m_radius};
   }
   // Per axis: find the bin whose cdf interval holds u, place x linearly inside it.
   const auto sampleAxis = [this](float ui) {

@@ -17,7 +17,8 @@ namespace ct {
 /// A separable, non-negative filter f(x) f(y) on [-radius, radius]^2 (pixels).
 class PixelFilter2D {
  public:
-  /// Box uses radius 0.5 whatever `radius` says; Gaussian has sigma = radius / 3 and is shifted
+  /// radius in pixels (the scene format's default is 0.5 for box, 1.5 otherwise); the Gaussian
+  /// has sigma = radius / 3 and is shifted
   /// down to reach 0 at the radius; Blackman-Harris is the 4-term window spanning [-radius, radius].
   PixelFilter2D(PixelFilter type, double radius);
 

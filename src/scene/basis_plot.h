@@ -58,6 +58,7 @@ struct PlotLabel {
   AlignY alignY = AlignY::Bottom;
 };
 
+/// What to plot and at which size.
 struct BasisPlotOptions {
   BasisPlotType type = BasisPlotType::Bezier;
   int degree = 3;

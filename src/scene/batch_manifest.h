@@ -17,11 +17,13 @@
 
 namespace ct {
 
+/// One file an input produced.
 struct ManifestOutput {
   std::string file;  ///< path relative to the output folder
   std::string hash;  ///< "fnv1a64:<16 hex digits>" of the decoded pixel data
 };
 
+/// What happened to one input.
 struct ManifestEntry {
   std::string input;   ///< as rendered (normalised path)
   std::string kind;    ///< "scene" or "sheet"
@@ -35,6 +37,7 @@ struct ManifestEntry {
   std::string error;     ///< message when failed
 };
 
+/// The manifest of one batch run (one shard).
 struct BatchManifest {
   std::string version;
   int shardIndex = 0;

@@ -12,6 +12,7 @@
 
 namespace ct {
 
+/// One cell: its place in the grid and the scene it shows.
 struct SheetCellDesc {
   int row = 0;
   int column = 0;
@@ -23,6 +24,7 @@ struct SheetCellDesc {
   SourceLoc loc;                  ///< where the cell is written in the sheet file
 };
 
+/// The whole sheet: grid, headers, style and cells.
 struct SheetDesc {
   std::string file;   ///< the sheet file
   std::string title;  ///< above the grid; may be empty

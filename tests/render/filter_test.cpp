@@ -19,14 +19,16 @@ TEST(Filter, BlackmanHarrisIsOneAtCentreAndNearZeroAtRadius) {
   EXPECT_EQ(f.evaluate1D(1.6f), 0.0f);
 }
 
-TEST(Filter, BoxSamplesThePixelWithUnitWeight) {
-  const PixelFilter2D f(PixelFilter::Box, 3.0);
-  EXPECT_FLOAT_EQ(f.radius(), 0.5f);
+TEST(Filter, BoxSamplesItsSquareWithUnitWeight) {
+  const PixelFilter2D f(PixelFilter::Box, 0.5);
   float w = 0.0f;
   const glm::vec2 o = f.sample({0.25f, 0.9f}, w);
   EXPECT_FLOAT_EQ(w, 1.0f);
-  EXPECT_FLOAT_EQ(o.x, -0.25f);
+  EXPECT_FLOAT_EQ(o.x, -0.25f);  // the pixel itself: u - 1/2
   EXPECT_FLOAT_EQ(o.y, 0.4f);
+  const PixelFilter2D wide(PixelFilter::Box, 1.5);
+  EXPECT_FLOAT_EQ(wide.sample({0.0f, 1.0f}, w).x, -1.5f);
+  EXPECT_FLOAT_EQ(wide.sample({0.0f, 1.0f}, w).y, 1.5f);
 }
 
 TEST(Filter, ImportanceSamplingReproducesFilteredMoments) {

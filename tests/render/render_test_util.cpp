@@ -17,6 +17,7 @@ SceneDesc orthoScene(int width, int height, double viewHeight, int spp) {
   s.film.spp = spp;
   s.film.seed = 1;
   s.film.filter = PixelFilter::Box;
+  s.film.filterRadius = 0.5;  // the pixel itself
   s.film.tonemap = Tonemap::None;
   s.background = Vec3(0.25, 0.5, 0.75);
   MaterialDesc m;

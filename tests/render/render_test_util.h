@@ -12,7 +12,7 @@
 namespace ct::test {
 
 /// An orthographic camera on +z looking at the origin, view height `viewHeight`, and a
-/// film of width x height pixels with a box filter, tonemap none, the given spp.
+/// film of width x height pixels with a one-pixel box filter, tonemap none, the given spp.
 SceneDesc orthoScene(int width, int height, double viewHeight, int spp);
 
 /// Adds a round (or other shape) curve with constant radius; returns its index.

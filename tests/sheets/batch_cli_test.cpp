@@ -82,7 +82,7 @@ class BatchCli : public CliTest {
 };
 
 TEST_F(BatchCli, TwoShardsTogetherEqualTheUnshardedBatchBitForBit) {
-  auto r = curvetrace("batch" + inputs() + " --out-dir full --format png,exr -q --threads 2");
+  auto r = curvetrace("batch" + inputs() + " --out-dir full --format png,exr -q --jobs 3 --threads 3");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   r = curvetrace("batch" + inputs() +
                  " --out-dir sharded --format png,exr -q --threads 1 --shard 0/2");

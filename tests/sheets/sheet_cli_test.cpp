@@ -140,6 +140,23 @@ TEST_F(SheetCli, ExrSheetsHoldLinearValues) {
   EXPECT_EQ(ct::readImageAttribute(path("sheet.exr"), "curvetrace:sheet"), "sheet.json");
 }
 
+TEST_F(SheetCli, ThreadPlanDoesNotChangeTheImage) {
+  // --threads 1: cells one after another; 2: two cells side by side with one thread each;
+  // 16: fewer cells than threads, so one cell at a time with 16 threads.
+  write("sheet.json", kSheet);
+  for (const char* t : {"1", "2", "16"})
+    ASSERT_EQ(
+        curvetrace(std::string("sheet sheet.json -q -o s") + t + ".exr --threads " + t).exitCode, 0)
+        << t;
+  const std::string one = ct::test::readFile(path("s1.exr"));
+  EXPECT_FALSE(one.empty());
+  const ct::Image a = ct::readImage(path("s1.exr"));
+  for (const char* t : {"2", "16"}) {
+    const ct::Image b = ct::readImage(path(std::string("s") + t + ".exr"));
+    EXPECT_TRUE(a.pixels == b.pixels) << "--threads " << t;
+  }
+}
+
 TEST_F(SheetCli, BadSheetsFailWithTheCellNamed) {
   write("bad.json",
         R"({"base": {"curves": []}, "cells": [{"patch": {"curves": [{"type": "nope"}]}}]})");
