@@ -19,9 +19,9 @@ namespace ct {
 /// Where DejaVu Sans is installed on Debian (package fonts-dejavu-core).
 inline constexpr const char* kDefaultFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-/// Which point of the ink box sits at the anchor, horizontally and vertically.
+/// Which edge (or the middle) of the text's ink box sits at the anchor's x.
 enum class TextAlignX { Left, Center, Right };
-/// Baseline: the anchor is on the text's baseline at its left end.
+/// Vertical placement; Baseline puts the text's baseline at the anchor's y.
 enum class TextAlignY { Top, Center, Bottom, Baseline };
 
 /// Font, size and colour of a piece of text.

@@ -1,5 +1,7 @@
 #include "render/filter.h"
 
+#include "render/sampling.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>

@@ -6,8 +6,6 @@
 
 #include "scene/scene_desc.h"
 
-#include "render/sampling.h"
-
 #include <glm/vec2.hpp>
 
 #include <vector>

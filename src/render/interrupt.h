@@ -1,6 +1,6 @@
 #pragma once
 // Ctrl-C handling for long renders: the first SIGINT/SIGTERM sets a flag the
-// renderer polls between tiles (it then writes what it has); a second one
+// renderer polls between pixel rows (it then writes what it has); a second one
 // ends the process at once with status 130.
 
 #include <atomic>

@@ -34,11 +34,14 @@ struct TileRenderer {
   const Integrator& integrator;
   bool centreRay;
 
-  /// Renders the pixels [x0, x1) x [y0, y1) into film; returns the rays traced.
-  std::uint64_t render(Film& film, int x0, int y0, int x1, int y1) const {
-    std::uint64_t rays = 0;
+  /// Renders the pixels [x0, x1) x [y0, y1) into film, adding the rays traced to `rays`.
+  /// Returns false if cancel was raised before the last row (later rows stay black).
+  bool render(Film& film, int x0, int y0, int x1, int y1, const std::atomic<bool>* cancel,
+              std::uint64_t& rays) const {
     const int spp = desc.film.spp;
     for (int y = y0; y < y1; ++y) {
+      // Rows are the unit of cancellation, so Ctrl-C is quick even at high spp.
+      if (cancel && cancel->load(std::memory_order_relaxed)) return false;
       for (int x = x0; x < x1; ++x) {
         PixelAccumulator acc;
         for (int s = 0; s < spp; ++s) {
@@ -64,7 +67,7 @@ struct TileRenderer {
         }
       }
     }
-    return rays;
+    return true;
   }
 };
 
@@ -101,9 +104,11 @@ RenderResult renderScene(const SceneDesc& desc, const TraceableScene& scene, con
         if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
         const int x0 = (tile % tilesX) * ts;
         const int y0 = (tile / tilesX) * ts;
-        const std::uint64_t r =
-            tiles.render(result.film, x0, y0, std::min(x0 + ts, fd.width), std::min(y0 + ts, fd.height));
+        std::uint64_t r = 0;
+        const bool complete = tiles.render(result.film, x0, y0, std::min(x0 + ts, fd.width),
+                                           std::min(y0 + ts, fd.height), options.cancel, r);
         rays.fetch_add(r, std::memory_order_relaxed);
+        if (!complete) return;
         done.fetch_add(1, std::memory_order_relaxed);
         progress.unitDone(r);
       }

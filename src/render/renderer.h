@@ -16,7 +16,7 @@ namespace ct {
 struct RenderOptions {
   int threads = 0;                             ///< 0 = all cores
   bool progress = false;                       ///< progress line on stderr
-  const std::atomic<bool>* cancel = nullptr;   ///< polled before each tile
+  const std::atomic<bool>* cancel = nullptr;   ///< polled before each pixel row
   int tileSize = 16;                           ///< pixels
 };
 
@@ -36,7 +36,7 @@ struct RenderResult {
 };
 
 /// Renders desc (camera, film, integrator, lights, materials) against scene, which must
-/// have been built from desc. Tiles skipped after cancellation stay black with alpha 0.
+/// have been built from desc. Pixels not rendered after cancellation stay black with alpha 0.
 /// Throws std::invalid_argument / std::runtime_error for an invalid camera, film or light.
 RenderResult renderScene(const SceneDesc& desc, const TraceableScene& scene, const RenderOptions& options = {});
 

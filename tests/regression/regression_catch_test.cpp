@@ -75,49 +75,72 @@ std::vector<int> rgb(const Image& img) {
   return idx;
 }
 
+bool usesMetric(const std::vector<std::string>& args, const std::string& metric) {
+  for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] == "--metric" && args[i + 1] == metric) return true;
+  }
+  return false;
+}
+
+enum class Thresholds { SameIsa, CrossIsa, CrossIsaPixelMetricOnly };
+
 /// For every reference: a copy changed by `modify` must get `expected` from curvetrace diff
-/// with the case's manifest options.
-void expectEveryCase(const std::string& what, const std::function<void(Image&)>& modify, int expected) {
+/// with the case's manifest options (its "diff" or its "diff_cross_isa" options).
+void expectEveryCase(const std::string& what, const std::function<void(Image&)>& modify, int expected,
+                     Thresholds which = Thresholds::SameIsa) {
   ASSERT_FALSE(kCases.empty());
   const fs::path dir = outDir("catch");
+  int checked = 0;
   for (const CaseThresholds& c : kCases) {
+    const std::vector<std::string>& args = which == Thresholds::SameIsa ? c.diffArgs : c.crossIsaArgs;
+    // A FLIP-gated case (strand_field across ISAs) is blind to a faint line by design.
+    if (which == Thresholds::CrossIsaPixelMetricOnly && !usesMetric(args, "pixels")) continue;
     Image img = readImage(reference(c));
     modify(img);
     const std::string copy = (dir / (c.name + "." + what + ".exr")).string();
     writeImage(copy, img, WriteOptions{false, {}});  // float: the change is kept exactly
-    EXPECT_EQ(diffExit(reference(c), copy, c.diffArgs), expected) << what << " of " << c.name;
+    EXPECT_EQ(diffExit(reference(c), copy, args), expected) << what << " of " << c.name;
+    ++checked;
   }
+  EXPECT_GE(checked, static_cast<int>(kCases.size()) - 1);
+}
+
+void addLine(Image& img) {
+  // A faint vertical line one pixel wide: +0.02 (5x the loosest fail threshold) in one column.
+  const std::vector<int> ch = rgb(img);
+  for (int y = 0; y < img.height; ++y) {
+    for (const int c : ch) img.at(img.width / 3, y, c) += 0.02f;
+  }
+}
+
+void brighten(Image& img) {
+  const std::vector<int> ch = rgb(img);
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      for (const int c : ch) img.at(x, y, c) *= 1.02f;
+    }
+  }
+}
+
+void addNan(Image& img) {
+  img.at(img.width / 2, img.height / 2, rgb(img)[1]) = std::numeric_limits<float>::quiet_NaN();
 }
 
 TEST(RegressionCatch, UnmodifiedCopyPasses) {
   expectEveryCase("copy", [](Image&) {}, 0);
 }
 
-TEST(RegressionCatch, OnePixelWideLineFails) {
-  // A faint vertical line one pixel wide: +0.02 (5x the loosest fail threshold) in one column.
-  expectEveryCase("line", [](Image& img) {
-    const std::vector<int> ch = rgb(img);
-    for (int y = 0; y < img.height; ++y) {
-      for (const int c : ch) img.at(img.width / 3, y, c) += 0.02f;
-    }
-  }, 2);
-}
+TEST(RegressionCatch, OnePixelWideLineFails) { expectEveryCase("line", addLine, 2); }
 
-TEST(RegressionCatch, TwoPercentBrightnessShiftFails) {
-  expectEveryCase("bright", [](Image& img) {
-    const std::vector<int> ch = rgb(img);
-    for (int y = 0; y < img.height; ++y) {
-      for (int x = 0; x < img.width; ++x) {
-        for (const int c : ch) img.at(x, y, c) *= 1.02f;
-      }
-    }
-  }, 2);
-}
+TEST(RegressionCatch, TwoPercentBrightnessShiftFails) { expectEveryCase("bright", brighten, 2); }
 
-TEST(RegressionCatch, NanPixelFails) {
-  expectEveryCase("nan", [](Image& img) {
-    img.at(img.width / 2, img.height / 2, rgb(img)[1]) = std::numeric_limits<float>::quiet_NaN();
-  }, 2);
+TEST(RegressionCatch, NanPixelFails) { expectEveryCase("nan", addNan, 2); }
+
+TEST(RegressionCatch, CrossIsaThresholdsStillCatchTheChanges) {
+  expectEveryCase("x_copy", [](Image&) {}, 0, Thresholds::CrossIsa);
+  expectEveryCase("x_line", addLine, 2, Thresholds::CrossIsaPixelMetricOnly);
+  expectEveryCase("x_bright", brighten, 2, Thresholds::CrossIsaPixelMetricOnly);
+  expectEveryCase("x_nan", addNan, 2, Thresholds::CrossIsa);
 }
 
 /// Render arguments of a case as the suite uses them (1 thread), plus extra options.

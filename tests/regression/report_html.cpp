@@ -102,12 +102,18 @@ function ctSelfTest() {
   const toggles = Array.from(document.querySelectorAll('button.toggle'));
   for (const b of toggles) {
     const img = document.getElementById('flick-' + b.dataset.case);
-    const before = img.getAttribute('src');
+    // The reference and the new image may be byte-identical (a passing case), so
+    // check which one is shown, not only whether the pixels changed.
+    const before = img.dataset.showing;
     b.click();
-    const after = img.getAttribute('src');
-    if (before === after) errors.push('toggle did not change the image: ' + b.dataset.case);
+    const after = img.dataset.showing;
+    if (before === after || img.getAttribute('src') !== img.dataset[after]) {
+      errors.push('toggle did not switch the image: ' + b.dataset.case);
+    }
     b.click();
-    if (img.getAttribute('src') !== before) errors.push('toggle did not come back: ' + b.dataset.case);
+    if (img.dataset.showing !== before || img.getAttribute('src') !== img.dataset[before]) {
+      errors.push('toggle did not come back: ' + b.dataset.case);
+    }
   }
   const sliders = Array.from(document.querySelectorAll('input.wipe-slider'));
   for (const s of sliders) {
