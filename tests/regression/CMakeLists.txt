@@ -81,4 +81,4 @@ ct_add_gtest(regression_catch_test
   LIBS ct_render ct_geometry ct_scene ct_image ct_curves)
 target_include_directories(regression_catch_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(regression_catch_test PRIVATE
-  CT_REGRESSION_REFS="${CT_REGRESSION_REFS}" CT_REGRESSION_OUT="${CT_REGRESSION_OUT}/catch")
+  CT_REGRESSION_REFS="${CT_REGRESSION_REFS}" CT_REGRESSION_OUT="${CT_REGRESSION_OUT}")

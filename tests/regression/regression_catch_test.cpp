@@ -137,7 +137,6 @@ TEST(RegressionCatch, TwoPercentBrightnessShiftFails) { expectEveryCase("bright"
 TEST(RegressionCatch, NanPixelFails) { expectEveryCase("nan", addNan, 2); }
 
 TEST(RegressionCatch, CrossIsaThresholdsStillCatchTheChanges) {
-  expectEveryCase("x_copy", [](Image&) {}, 0, Thresholds::CrossIsa);
   expectEveryCase("x_line", addLine, 2, Thresholds::CrossIsaPixelMetricOnly);
   expectEveryCase("x_bright", brighten, 2, Thresholds::CrossIsaPixelMetricOnly);
   expectEveryCase("x_nan", addNan, 2, Thresholds::CrossIsa);

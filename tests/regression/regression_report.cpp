@@ -106,11 +106,14 @@ std::vector<std::pair<std::string, std::string>> statRows(const nlohmann::json& 
   };
   const nlohmann::json& t = j.value("thresholds", nlohmann::json::object());
   rows.push_back({"metric", j.value("metric", "?")});
-  rows.push_back({"thresholds", "fail " + num(t.value("fail", nlohmann::json())) + " (" +
-                                    num(t.value("failPercent", nlohmann::json())) + " %), hardfail " +
-                                    num(t.value("hardFail", nlohmann::json())) + ", warn " +
-                                    num(t.value("warn", nlohmann::json())) + " (" +
-                                    num(t.value("warnPercent", nlohmann::json())) + " %)"});
+  // The JSON writes an unlimited (infinite) threshold as null.
+  const auto thr = [&t](const char* k) {
+    const nlohmann::json v = t.value(k, nlohmann::json());
+    return v.is_null() ? std::string("inf") : num(v);
+  };
+  rows.push_back({"thresholds", "fail " + thr("fail") + " (" + thr("failPercent") + " %), hardfail " +
+                                    thr("hardFail") + ", warn " + thr("warn") + " (" + thr("warnPercent") +
+                                    " %), hardwarn " + thr("hardWarn")});
   rows.push_back({"fail reasons", joinReasons(j.value("failReasons", nlohmann::json::array()))});
   rows.push_back({"warn reasons", joinReasons(j.value("warnReasons", nlohmann::json::array()))});
   rows.push_back({"mean error", num(get("meanError"))});
@@ -226,7 +229,7 @@ int main(int argc, char** argv) try {
   std::string notes = nowUtc() + " - " + std::to_string(cases.size()) + " cases:";
   for (const auto& [verdict, n] : counts) notes += " " + std::to_string(n) + " " + verdict;
   notes += ". Embree ISA: reference " + (refIsa.empty() ? "?" : refIsa) + ", new " + (newIsa.empty() ? "?" : newIsa) +
-           ". Images: linear EXR shown as clamped sRGB, 3x.";
+           ". Images: linear EXR shown as clamped sRGB, 2x.";
   summary["counts"] = counts;
   summary["embreeIsa"] = {{"reference", refIsa}, {"new", newIsa}};
   writeFile(args.out / "report.html", ct::regression::reportHtml("curvetrace regression report", notes, cases));

@@ -156,8 +156,8 @@ void figure(std::ostringstream& s, const std::string& caption, const std::string
 
 void caseRow(std::ostringstream& s, const ReportCase& c, int index) {
   const std::string id = std::to_string(index);
-  // Shown 3x (pixelated) so single-pixel differences are visible.
-  const int w = c.width * 3, h = c.height * 3;
+  // Shown 2x (pixelated) so single-pixel differences are visible and the three fit a row.
+  const int w = c.width * 2, h = c.height * 2;
   s << "<section class=\"case\" id=\"case-" << htmlEscape(c.name) << "\">\n<h2>" << htmlEscape(c.name)
     << " <span class=\"badge " << verdictClass(c.verdict) << "\">" << htmlEscape(c.verdict) << "</span></h2>\n";
   if (!c.message.empty()) s << "<p class=\"missing\">" << htmlEscape(c.message) << "</p>\n";

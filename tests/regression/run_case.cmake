@@ -50,5 +50,6 @@ elseif(rc EQUAL 1)
   # Within the failure tolerance (e.g. another CPU's SIMD path); shown in the report.
   message(STATUS "regression ${NAME}: WARNING (within tolerance, see report.html)")
 else()
-  message(FATAL_ERROR "regression ${NAME}: curvetrace diff exit ${rc}; see ${OUT_DIR}/report.html")
+  get_filename_component(report_dir "${OUT_DIR}" DIRECTORY)
+  message(FATAL_ERROR "regression ${NAME}: curvetrace diff exit ${rc}; see ${report_dir}/report.html")
 endif()
