@@ -1,3 +1,4 @@
+#include "curve_test_support.h"
 #include "curves/basis_matrices.h"
 #include "curves/lagrange_curve.h"
 #include "curves/piecewise_bezier_curve.h"
@@ -11,12 +12,6 @@
 
 namespace ct {
 namespace {
-
-void expectNear(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
 
 std::vector<Vec3> randomPoints(std::mt19937& rng, std::size_t count) {
   std::uniform_real_distribution<double> d(-2.0, 2.0);
@@ -45,14 +40,14 @@ void expectCommutes(const Curve& c, std::mt19937& rng) {
     EXPECT_EQ(t->controlParams(), c.controlParams());
     const auto cp = c.controlPoints(), tp = t->controlPoints();
     ASSERT_EQ(cp.size(), tp.size());
-    for (std::size_t i = 0; i < cp.size(); ++i) expectNear(tp[i], a.applyPoint(cp[i]), 1e-12);
+    for (std::size_t i = 0; i < cp.size(); ++i) test::expectComponentsNear(tp[i], a.applyPoint(cp[i]), 1e-12);
     for (int s = 0; s <= 50; ++s) {
       const double x = c.domain().lo + c.domain().length() * s / 50.0;
       const CurveDerivs d = c.evaluate(x), e = t->evaluate(x);
-      expectNear(e.p, a.applyPoint(d.p), 1e-10);
-      expectNear(e.d1, a.applyVector(d.d1), 1e-9);
-      expectNear(e.d2, a.applyVector(d.d2), 1e-8);
-      expectNear(e.d3, a.applyVector(d.d3), 1e-7);
+      test::expectComponentsNear(e.p, a.applyPoint(d.p), 1e-10);
+      test::expectComponentsNear(e.d1, a.applyVector(d.d1), 1e-9);
+      test::expectComponentsNear(e.d2, a.applyVector(d.d2), 1e-8);
+      test::expectComponentsNear(e.d3, a.applyVector(d.d3), 1e-7);
     }
     // The native form (when there is one) is mapped consistently: a Hermite
     // segment built from the mapped points and tangents is the mapped curve.
@@ -60,12 +55,12 @@ void expectCommutes(const Curve& c, std::mt19937& rng) {
     if (nf && nf->basis == NativeForm::Basis::Hermite) {
       const std::array<Vec3, 4> g{nf->points[0], nf->points[1], nf->tangents[0], nf->tangents[1]};
       for (int s = 0; s <= 10; ++s)
-        expectNear(evaluateCubic(CubicBasis::Hermite, g, s / 10.0), t->position(s / 10.0), 1e-11);
+        test::expectComponentsNear(evaluateCubic(CubicBasis::Hermite, g, s / 10.0), t->position(s / 10.0), 1e-11);
     }
     if (nf && nf->basis == NativeForm::Basis::Bezier) {
       const auto pieces = t->bezierPieces();
       for (std::size_t k = 0; k < pieces.size(); ++k)
-        for (int j = 0; j < 4; ++j) expectNear(nf->points[3 * k + j], pieces[k].points[j], 1e-12);
+        for (int j = 0; j < 4; ++j) test::expectComponentsNear(nf->points[3 * k + j], pieces[k].points[j], 1e-12);
     }
   }
 }

@@ -1,3 +1,4 @@
+#include "curve_test_support.h"
 #include "curves/basis_matrices.h"
 
 #include "curves/bezier.h"
@@ -15,12 +16,6 @@ constexpr CubicBasis kAllBases[] = {CubicBasis::Bezier, CubicBasis::BSpline, Cub
 void expectMatrixNear(const Matrix4& a, const double (&b)[4][4], double tol) {
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) EXPECT_NEAR(a.m[i][j], b[i][j], tol) << "entry " << i << "," << j;
-}
-
-void expectNear(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
 }
 
 std::array<Vec3, 4> randomGeometry(std::mt19937& rng) {
@@ -91,19 +86,19 @@ TEST(BasisMatrices, BSplineAndCatmullRomClosedForms) {
   // Catmull-Rom: segment p1 -> p2 interpolates both with tangents (p2 - p0)/2, (p3 - p1)/2.
   std::mt19937 rng(21);
   const auto g = randomGeometry(rng);
-  expectNear(evaluateCubic(CubicBasis::CatmullRom, g, 0.0), g[1], 1e-15);
-  expectNear(evaluateCubic(CubicBasis::CatmullRom, g, 1.0), g[2], 1e-15);
+  test::expectComponentsNear(evaluateCubic(CubicBasis::CatmullRom, g, 0.0), g[1], 1e-15);
+  test::expectComponentsNear(evaluateCubic(CubicBasis::CatmullRom, g, 1.0), g[2], 1e-15);
   const double h = 1e-6;
   const auto deriv = [&](double t) {
     return (evaluateCubic(CubicBasis::CatmullRom, g, t + h) -
             evaluateCubic(CubicBasis::CatmullRom, g, t - h)) /
            (2 * h);
   };
-  expectNear(deriv(0.0), 0.5 * (g[2] - g[0]), 1e-8);
-  expectNear(deriv(1.0), 0.5 * (g[3] - g[1]), 1e-8);
+  test::expectComponentsNear(deriv(0.0), 0.5 * (g[2] - g[0]), 1e-8);
+  test::expectComponentsNear(deriv(1.0), 0.5 * (g[3] - g[1]), 1e-8);
   // B-spline: segment starts at (p0 + 4 p1 + p2) / 6.
-  expectNear(evaluateCubic(CubicBasis::BSpline, g, 0.0), (g[0] + 4.0 * g[1] + g[2]) / 6.0, 1e-15);
-  expectNear(evaluateCubic(CubicBasis::BSpline, g, 1.0), (g[1] + 4.0 * g[2] + g[3]) / 6.0, 1e-15);
+  test::expectComponentsNear(evaluateCubic(CubicBasis::BSpline, g, 0.0), (g[0] + 4.0 * g[1] + g[2]) / 6.0, 1e-15);
+  test::expectComponentsNear(evaluateCubic(CubicBasis::BSpline, g, 1.0), (g[1] + 4.0 * g[2] + g[3]) / 6.0, 1e-15);
 }
 
 TEST(BasisMatrices, BlendingFunctionsSumToOne) {
@@ -142,10 +137,10 @@ TEST(BasisMatrices, ConvertGeometryRoundTripsAndEvaluatesIdentically) {
       const auto converted = convertGeometry(from, g, to);
       for (int s = 0; s <= 20; ++s) {
         const double t = s / 20.0;
-        expectNear(evaluateCubic(to, converted, t), evaluateCubic(from, g, t), 1e-11);
+        test::expectComponentsNear(evaluateCubic(to, converted, t), evaluateCubic(from, g, t), 1e-11);
       }
       const auto back = convertGeometry(to, converted, from);
-      for (int i = 0; i < 4; ++i) expectNear(back[i], g[i], 1e-11);
+      for (int i = 0; i < 4; ++i) test::expectComponentsNear(back[i], g[i], 1e-11);
     }
 }
 
@@ -155,7 +150,7 @@ TEST(BasisMatrices, ConvertLagrangeToBezierInterpolates) {
   const auto g = randomGeometry(rng);
   const auto b = convertGeometry(CubicBasis::Lagrange, g, CubicBasis::Bezier);
   const std::vector<Vec3> bv(b.begin(), b.end());
-  for (int i = 0; i < 4; ++i) expectNear(deCasteljau(bv, i / 3.0), g[i], 1e-12);
+  for (int i = 0; i < 4; ++i) test::expectComponentsNear(deCasteljau(bv, i / 3.0), g[i], 1e-12);
 }
 
 TEST(BasisMatrices, BezierEndTangentsFromMatrix) {
@@ -170,8 +165,8 @@ TEST(BasisMatrices, BezierEndTangentsFromMatrix) {
     for (int i = 0; i < 4; ++i) s += w[i] * g[i];
     return s;
   };
-  expectNear(tangent(0.0), 3.0 * (g[1] - g[0]), 1e-14);
-  expectNear(tangent(1.0), 3.0 * (g[3] - g[2]), 1e-14);
+  test::expectComponentsNear(tangent(0.0), 3.0 * (g[1] - g[0]), 1e-14);
+  test::expectComponentsNear(tangent(1.0), 3.0 * (g[3] - g[2]), 1e-14);
 }
 
 TEST(BasisMatrices, HermiteToBezierIsThirds) {
@@ -179,10 +174,10 @@ TEST(BasisMatrices, HermiteToBezierIsThirds) {
   std::mt19937 rng(25);
   const auto g = randomGeometry(rng);
   const auto b = convertGeometry(CubicBasis::Hermite, g, CubicBasis::Bezier);
-  expectNear(b[0], g[0], 1e-14);
-  expectNear(b[1], g[0] + g[2] / 3.0, 1e-14);
-  expectNear(b[2], g[1] - g[3] / 3.0, 1e-14);
-  expectNear(b[3], g[1], 1e-14);
+  test::expectComponentsNear(b[0], g[0], 1e-14);
+  test::expectComponentsNear(b[1], g[0] + g[2] / 3.0, 1e-14);
+  test::expectComponentsNear(b[2], g[1] - g[3] / 3.0, 1e-14);
+  test::expectComponentsNear(b[3], g[1], 1e-14);
 }
 
 TEST(BasisMatrices, MatrixProductAndInverse) {

@@ -1,3 +1,4 @@
+#include "curve_test_support.h"
 #include "curves/bezier.h"
 
 #include "curves/check.h"
@@ -16,12 +17,6 @@ std::vector<Vec3> randomPoints(std::mt19937& rng, std::size_t count) {
   std::vector<Vec3> out(count);
   for (Vec3& p : out) p = Vec3(d(rng), d(rng), d(rng));
   return out;
-}
-
-void expectNear(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
 }
 
 double binomial(int n, int k) {
@@ -68,8 +63,8 @@ TEST(Bezier, DeCasteljauEqualsBernsteinSum) {
       const double u = s / 40.0;
       Vec3 sum(0.0);
       for (int i = 0; i <= n; ++i) sum += bernstein(n, i, u) * b[i];
-      expectNear(deCasteljau(b, u), sum, 1e-12);
-      expectNear(evaluateBezier(b, u).p, sum, 1e-12);
+      test::expectComponentsNear(deCasteljau(b, u), sum, 1e-12);
+      test::expectComponentsNear(evaluateBezier(b, u).p, sum, 1e-12);
     }
   }
 }
@@ -81,10 +76,10 @@ TEST(Bezier, EvaluateDerivativesMatchMonomialExpansion) {
     for (double u : {0.0, 0.2, 0.5, 0.77, 1.0}) {
       const CurveDerivs d = evaluateBezier(b, u);
       const double tol = 1e-10 * std::pow(2.0, n);
-      expectNear(d.p, monomialDerivative(b, u, 0), tol);
-      expectNear(d.d1, monomialDerivative(b, u, 1), tol);
-      expectNear(d.d2, monomialDerivative(b, u, 2), tol);
-      expectNear(d.d3, monomialDerivative(b, u, 3), tol);
+      test::expectComponentsNear(d.p, monomialDerivative(b, u, 0), tol);
+      test::expectComponentsNear(d.d1, monomialDerivative(b, u, 1), tol);
+      test::expectComponentsNear(d.d2, monomialDerivative(b, u, 2), tol);
+      test::expectComponentsNear(d.d3, monomialDerivative(b, u, 3), tol);
     }
   }
 }
@@ -93,10 +88,10 @@ TEST(Bezier, EndTangentsOfCubic) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 20; ++trial) {
     const auto p = randomPoints(rng, 4);
-    expectNear(evaluateBezier(p, 0.0).d1, 3.0 * (p[1] - p[0]), 1e-13);
-    expectNear(evaluateBezier(p, 1.0).d1, 3.0 * (p[3] - p[2]), 1e-13);
-    expectNear(evaluateBezier(p, 0.0).p, p[0], 1e-15);
-    expectNear(evaluateBezier(p, 1.0).p, p[3], 1e-15);
+    test::expectComponentsNear(evaluateBezier(p, 0.0).d1, 3.0 * (p[1] - p[0]), 1e-13);
+    test::expectComponentsNear(evaluateBezier(p, 1.0).d1, 3.0 * (p[3] - p[2]), 1e-13);
+    test::expectComponentsNear(evaluateBezier(p, 0.0).p, p[0], 1e-15);
+    test::expectComponentsNear(evaluateBezier(p, 1.0).p, p[3], 1e-15);
   }
 }
 
@@ -110,8 +105,8 @@ TEST(Bezier, SubdivisionHalvesReproduceCurve) {
       ASSERT_EQ(right.size(), b.size());
       for (int s = 0; s <= 20; ++s) {
         const double v = s / 20.0;
-        expectNear(deCasteljau(left, v), deCasteljau(b, split * v), 1e-12);
-        expectNear(deCasteljau(right, v), deCasteljau(b, split + (1.0 - split) * v), 1e-12);
+        test::expectComponentsNear(deCasteljau(left, v), deCasteljau(b, split * v), 1e-12);
+        test::expectComponentsNear(deCasteljau(right, v), deCasteljau(b, split + (1.0 - split) * v), 1e-12);
       }
     }
   }
@@ -126,8 +121,8 @@ TEST(Bezier, ElevationPreservesCurve) {
     const auto e2 = elevateBezier(e);
     for (int s = 0; s <= 30; ++s) {
       const double u = s / 30.0;
-      expectNear(deCasteljau(e, u), deCasteljau(b, u), 1e-12);
-      expectNear(deCasteljau(e2, u), deCasteljau(b, u), 1e-12);
+      test::expectComponentsNear(deCasteljau(e, u), deCasteljau(b, u), 1e-12);
+      test::expectComponentsNear(deCasteljau(e2, u), deCasteljau(b, u), 1e-12);
     }
   }
 }
@@ -141,7 +136,7 @@ TEST(Bezier, HodographMatchesFiniteDifferences) {
     EXPECT_EQ(hodo.size(), n == 0 ? 1u : static_cast<std::size_t>(n));
     for (double u : {0.1, 0.3, 0.5, 0.9}) {
       const Vec3 fd = (deCasteljau(b, u + h) - deCasteljau(b, u - h)) / (2.0 * h);
-      expectNear(deCasteljau(hodo, u), fd, 1e-8);
+      test::expectComponentsNear(deCasteljau(hodo, u), fd, 1e-8);
     }
   }
 }
@@ -180,10 +175,10 @@ TEST(PiecewiseBezier, SingleCurveWithoutDegree) {
   const auto params = c->controlParams();
   ASSERT_EQ(params.size(), 6u);
   for (int i = 0; i <= 5; ++i) EXPECT_NEAR(params[i], i / 5.0, 1e-15);
-  for (int s = 0; s <= 10; ++s) expectNear(c->position(s / 10.0), deCasteljau(b, s / 10.0), 1e-14);
+  for (int s = 0; s <= 10; ++s) test::expectComponentsNear(c->position(s / 10.0), deCasteljau(b, s / 10.0), 1e-14);
   // Outside the domain t is clamped.
-  expectNear(c->position(-1.0), b.front(), 0.0);
-  expectNear(c->position(2.0), b.back(), 0.0);
+  test::expectComponentsNear(c->position(-1.0), b.front(), 0.0);
+  test::expectComponentsNear(c->position(2.0), b.back(), 0.0);
 }
 
 TEST(PiecewiseBezier, PieceRangesAndEvaluation) {
@@ -211,23 +206,23 @@ TEST(PiecewiseBezier, PieceRangesAndEvaluation) {
   EXPECT_EQ(c->pieceAt(0.5), 1u);
   // One-sided derivatives at the joint: 3(b3 - b2) / h from the left, 3(b4 - b3) / h from the right.
   const double h = 1.0 / 3.0;
-  expectNear(c->evaluate(j1, Side::Left).d1, 3.0 * (b[3] - b[2]) / h, 1e-12);
-  expectNear(c->evaluate(j1, Side::Right).d1, 3.0 * (b[4] - b[3]) / h, 1e-12);
+  test::expectComponentsNear(c->evaluate(j1, Side::Left).d1, 3.0 * (b[3] - b[2]) / h, 1e-12);
+  test::expectComponentsNear(c->evaluate(j1, Side::Right).d1, 3.0 * (b[4] - b[3]) / h, 1e-12);
 
   // Chain rule: derivatives with respect to the global t agree with finite differences.
   for (double t : {0.1, 0.5, 0.9}) {
     const CurveDerivs d = c->evaluate(t);
     const double e = 1e-5;
     const CurveDerivs a = c->evaluate(t - e), z = c->evaluate(t + e);
-    expectNear(d.d1, (z.p - a.p) / (2 * e), 1e-6);
-    expectNear(d.d2, (z.d1 - a.d1) / (2 * e), 1e-5);
-    expectNear(d.d3, (z.d2 - a.d2) / (2 * e), 1e-4);
+    test::expectComponentsNear(d.d1, (z.p - a.p) / (2 * e), 1e-6);
+    test::expectComponentsNear(d.d2, (z.d1 - a.d1) / (2 * e), 1e-5);
+    test::expectComponentsNear(d.d3, (z.d2 - a.d2) / (2 * e), 1e-4);
     // Independent: local derivative times (1/h)^k.
     const int k = static_cast<int>(c->pieceAt(t));
     const std::vector<Vec3> local(b.begin() + 3 * k, b.begin() + 3 * k + 4);
     const double u = (t - k * h) / h;
-    expectNear(d.d2, monomialDerivative(local, u, 2) / (h * h), 1e-9);
-    expectNear(d.d3, monomialDerivative(local, u, 3) / (h * h * h), 1e-8);
+    test::expectComponentsNear(d.d2, monomialDerivative(local, u, 2) / (h * h), 1e-9);
+    test::expectComponentsNear(d.d3, monomialDerivative(local, u, 3) / (h * h * h), 1e-8);
   }
 
   const auto nf = c->nativeForm();

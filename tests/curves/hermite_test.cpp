@@ -1,3 +1,4 @@
+#include "curve_test_support.h"
 #include "curves/basis_matrices.h"
 #include "curves/check.h"
 #include "curves/piecewise_bezier_curve.h"
@@ -8,12 +9,6 @@
 
 namespace ct {
 namespace {
-
-void expectNear(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
 
 std::array<Vec3, 4> randomGeometry(std::mt19937& rng) {
   std::uniform_real_distribution<double> d(-3.0, 3.0);
@@ -28,10 +23,10 @@ TEST(Hermite, ReproducesEndPointsAndTangents) {
     const auto g = randomGeometry(rng);  // p0, p1, s0, s1
     const auto c = makeHermite(g[0], g[1], g[2], g[3]);
     const CurveDerivs a = c->evaluate(0.0), b = c->evaluate(1.0);
-    expectNear(a.p, g[0], 1e-14);
-    expectNear(b.p, g[1], 1e-14);
-    expectNear(a.d1, g[2], 1e-13);
-    expectNear(b.d1, g[3], 1e-13);
+    test::expectComponentsNear(a.p, g[0], 1e-14);
+    test::expectComponentsNear(b.p, g[1], 1e-14);
+    test::expectComponentsNear(a.d1, g[2], 1e-13);
+    test::expectComponentsNear(b.d1, g[3], 1e-13);
   }
 }
 
@@ -55,10 +50,10 @@ TEST(Hermite, EqualsLectureGeometryTimesMH) {
           acc += g[i] * (mh[i][k] * ddT[k]);
         }
       const CurveDerivs d = c->evaluate(t);
-      expectNear(d.p, p, 1e-13);
-      expectNear(d.d1, v, 1e-12);
-      expectNear(d.d2, acc, 1e-12);
-      expectNear(d.p, evaluateCubic(CubicBasis::Hermite, g, t), 1e-13);
+      test::expectComponentsNear(d.p, p, 1e-13);
+      test::expectComponentsNear(d.d1, v, 1e-12);
+      test::expectComponentsNear(d.d2, acc, 1e-12);
+      test::expectComponentsNear(d.p, evaluateCubic(CubicBasis::Hermite, g, t), 1e-13);
     }
   }
 }
@@ -79,8 +74,8 @@ TEST(Hermite, DescribesItself) {
   EXPECT_EQ(nf->segmentParams, (std::vector<double>{0.0, 1.0}));
   const auto pieces = c->bezierPieces();
   ASSERT_EQ(pieces.size(), 1u);
-  expectNear(pieces[0].points[1], p0 + s0 / 3.0, 1e-15);
-  expectNear(pieces[0].points[2], p1 - s1 / 3.0, 1e-15);
+  test::expectComponentsNear(pieces[0].points[1], p0 + s0 / 3.0, 1e-15);
+  test::expectComponentsNear(pieces[0].points[2], p1 - s1 / 3.0, 1e-15);
 }
 
 TEST(Hermite, NonFiniteInputIsAnError) {

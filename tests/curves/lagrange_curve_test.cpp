@@ -1,3 +1,4 @@
+#include "curve_test_support.h"
 #include "curves/lagrange_curve.h"
 
 #include "curves/basis_matrices.h"
@@ -13,12 +14,6 @@
 
 namespace ct {
 namespace {
-
-void expectNear(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
 
 std::vector<Vec3> randomPoints(std::mt19937& rng, std::size_t count) {
   std::uniform_real_distribution<double> d(-1.0, 1.0);
@@ -97,7 +92,7 @@ TEST(LagrangeCurve, PassesThroughItsPoints) {
     const auto t = randomParams(rng, n1, -1.0, 2.0);
     const LagrangeCurve c(p, t);
     EXPECT_EQ(c.degree(), static_cast<int>(n1) - 1);
-    for (std::size_t i = 0; i < n1; ++i) expectNear(c.position(t[i]), p[i], 1e-14);
+    for (std::size_t i = 0; i < n1; ++i) test::expectComponentsNear(c.position(t[i]), p[i], 1e-14);
     EXPECT_EQ(c.domain().lo, *std::min_element(t.begin(), t.end()));
     EXPECT_EQ(c.domain().hi, *std::max_element(t.begin(), t.end()));
     EXPECT_EQ(c.controlPoints(), p);
@@ -124,10 +119,10 @@ TEST(LagrangeCurve, MatchesVandermondeSolve) {
       for (int s = 0; s <= 50; ++s) {
         const double x = c.domain().lo + c.domain().length() * s / 50.0;
         const CurveDerivs d = c.evaluate(x);
-        expectNear(d.p, monomialDerivative(coef, x, 0), 1e-10 * scale[0]);
-        expectNear(d.d1, monomialDerivative(coef, x, 1), 1e-10 * scale[1]);
-        expectNear(d.d2, monomialDerivative(coef, x, 2), 1e-10 * scale[2]);
-        expectNear(d.d3, monomialDerivative(coef, x, 3), 1e-10 * scale[3]);
+        test::expectComponentsNear(d.p, monomialDerivative(coef, x, 0), 1e-10 * scale[0]);
+        test::expectComponentsNear(d.d1, monomialDerivative(coef, x, 1), 1e-10 * scale[1]);
+        test::expectComponentsNear(d.d2, monomialDerivative(coef, x, 2), 1e-10 * scale[2]);
+        test::expectComponentsNear(d.d3, monomialDerivative(coef, x, 3), 1e-10 * scale[3]);
       }
     }
 }
@@ -140,7 +135,7 @@ TEST(LagrangeCurve, LectureCubicEqualsGeometryTimesML) {
   const std::array<Vec3, 4> g{p[0], p[1], p[2], p[3]};
   for (int s = 0; s <= 100; ++s) {
     const double t = s / 100.0;
-    expectNear(c.position(t), evaluateCubic(CubicBasis::Lagrange, g, t), 1e-13);
+    test::expectComponentsNear(c.position(t), evaluateCubic(CubicBasis::Lagrange, g, t), 1e-13);
   }
 }
 
@@ -159,10 +154,10 @@ TEST(LagrangeCurve, DerivativesAccurateAtAndNearNodes) {
     for (double off : {0.0, 1e-15, -1e-13, 1e-10, 1e-7, -1e-4}) {
       const double x = std::clamp(node + off, 0.0, 1.0);
       const CurveDerivs d = c.evaluate(x);
-      expectNear(d.p, f(x), 1e-13);
-      expectNear(d.d1, f1(x), 1e-11);
-      expectNear(d.d2, f2(x), 1e-9);
-      expectNear(d.d3, f3, 1e-7);
+      test::expectComponentsNear(d.p, f(x), 1e-13);
+      test::expectComponentsNear(d.d1, f1(x), 1e-11);
+      test::expectComponentsNear(d.d2, f2(x), 1e-9);
+      test::expectComponentsNear(d.d3, f3, 1e-7);
     }
 }
 
@@ -177,8 +172,8 @@ TEST(LagrangeCurve, DerivativesMatchFiniteDifferences) {
     const double x = lo + s * len;
     const CurveDerivs d = c.evaluate(x), a = c.evaluate(x - h), b = c.evaluate(x + h);
     const double tol = 1e-5 * (1.0 + glm::length(d.d2));
-    expectNear(d.d1, (b.p - a.p) / (2 * h), tol);
-    expectNear(d.d2, (b.d1 - a.d1) / (2 * h), 1e-5 * (1.0 + glm::length(d.d3)));
+    test::expectComponentsNear(d.d1, (b.p - a.p) / (2 * h), tol);
+    test::expectComponentsNear(d.d2, (b.d1 - a.d1) / (2 * h), 1e-5 * (1.0 + glm::length(d.d3)));
   }
 }
 
@@ -245,15 +240,15 @@ TEST(LagrangeCurve, BezierPiecesReproduceCurve) {
     for (int s = 0; s <= 100; ++s) {
       const double u = s / 100.0;
       const double x = pieces[0].t0 + u * (pieces[0].t1 - pieces[0].t0);
-      expectNear(deCasteljau(pieces[0].points, u), c.position(x), 1e-10);
+      test::expectComponentsNear(deCasteljau(pieces[0].points, u), c.position(x), 1e-10);
     }
   }
 }
 
 TEST(LagrangeCurve, ClampsOutsideDomainAndClones) {
   const LagrangeCurve c({Vec3(0.0), Vec3(1.0, 2.0, 0.0), Vec3(3.0, 0.0, 1.0)}, {0.0, 0.5, 1.0});
-  expectNear(c.position(-5.0), Vec3(0.0), 0.0);
-  expectNear(c.position(7.0), Vec3(3.0, 0.0, 1.0), 0.0);
+  test::expectComponentsNear(c.position(-5.0), Vec3(0.0), 0.0);
+  test::expectComponentsNear(c.position(7.0), Vec3(3.0, 0.0, 1.0), 0.0);
   const auto d = c.clone();
   EXPECT_EQ(d->kind(), "lagrange");
   for (int s = 0; s <= 10; ++s) EXPECT_EQ(d->position(s / 10.0), c.position(s / 10.0));

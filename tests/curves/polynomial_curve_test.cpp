@@ -1,3 +1,4 @@
+#include "curve_test_support.h"
 #include "curves/polynomial_curve.h"
 
 #include "curves/bezier.h"
@@ -10,12 +11,6 @@
 
 namespace ct {
 namespace {
-
-void expectNear(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
 
 std::vector<Vec3> randomCoefficients(std::mt19937& rng, std::size_t count) {
   std::uniform_real_distribution<double> d(-2.0, 2.0);
@@ -45,10 +40,10 @@ TEST(PolynomialCurve, HornerMatchesPowerSum) {
       const double t = -1.0 + 3.0 * s / 30.0;
       const CurveDerivs d = curve.evaluate(t);
       const double tol = 1e-12 * std::pow(2.0, 2.0 * n1);
-      expectNear(d.p, powerSum(c, t, 0), tol);
-      expectNear(d.d1, powerSum(c, t, 1), tol);
-      expectNear(d.d2, powerSum(c, t, 2), tol);
-      expectNear(d.d3, powerSum(c, t, 3), tol);
+      test::expectComponentsNear(d.p, powerSum(c, t, 0), tol);
+      test::expectComponentsNear(d.d1, powerSum(c, t, 1), tol);
+      test::expectComponentsNear(d.d2, powerSum(c, t, 2), tol);
+      test::expectComponentsNear(d.d3, powerSum(c, t, 3), tol);
     }
   }
 }
@@ -57,12 +52,12 @@ TEST(PolynomialCurve, ClosedFormCubic) {
   // p(t) = (1 + 2t - t^3, t^2, 3) on [0, 1].
   const PolynomialCurve c({Vec3(1, 0, 3), Vec3(2, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0)});
   const CurveDerivs d = c.evaluate(0.5);
-  expectNear(d.p, Vec3(1 + 1 - 0.125, 0.25, 3), 1e-15);
-  expectNear(d.d1, Vec3(2 - 0.75, 1.0, 0), 1e-15);
-  expectNear(d.d2, Vec3(-3.0, 2.0, 0), 1e-15);
-  expectNear(d.d3, Vec3(-6.0, 0.0, 0), 1e-15);
+  test::expectComponentsNear(d.p, Vec3(1 + 1 - 0.125, 0.25, 3), 1e-15);
+  test::expectComponentsNear(d.d1, Vec3(2 - 0.75, 1.0, 0), 1e-15);
+  test::expectComponentsNear(d.d2, Vec3(-3.0, 2.0, 0), 1e-15);
+  test::expectComponentsNear(d.d3, Vec3(-6.0, 0.0, 0), 1e-15);
   // Clamped to the domain.
-  expectNear(c.position(4.0), Vec3(2.0, 1.0, 3.0), 1e-15);
+  test::expectComponentsNear(c.position(4.0), Vec3(2.0, 1.0, 3.0), 1e-15);
 }
 
 TEST(PolynomialCurve, BezierPiecesReproduceCurve) {
@@ -77,7 +72,7 @@ TEST(PolynomialCurve, BezierPiecesReproduceCurve) {
     EXPECT_EQ(pieces[0].t1, 2.5);
     for (int s = 0; s <= 40; ++s) {
       const double u = s / 40.0;
-      expectNear(deCasteljau(pieces[0].points, u), powerSum(c, 0.5 + 2.0 * u, 0), 1e-10);
+      test::expectComponentsNear(deCasteljau(pieces[0].points, u), powerSum(c, 0.5 + 2.0 * u, 0), 1e-10);
     }
     EXPECT_EQ(curve.controlPoints(), pieces[0].points);
     const auto params = curve.controlParams();
@@ -92,9 +87,9 @@ TEST(PolynomialCurve, KnownBernsteinCoefficients) {
   const PolynomialCurve c({Vec3(0.0), Vec3(1, 0, 0), Vec3(0, 1, 0)});
   const auto b = c.bezierPieces()[0].points;
   ASSERT_EQ(b.size(), 3u);
-  expectNear(b[0], Vec3(0, 0, 0), 1e-15);
-  expectNear(b[1], Vec3(0.5, 0, 0), 1e-15);
-  expectNear(b[2], Vec3(1, 1, 0), 1e-15);
+  test::expectComponentsNear(b[0], Vec3(0, 0, 0), 1e-15);
+  test::expectComponentsNear(b[1], Vec3(0.5, 0, 0), 1e-15);
+  test::expectComponentsNear(b[2], Vec3(1, 1, 0), 1e-15);
 }
 
 TEST(PolynomialCurve, InvalidInput) {

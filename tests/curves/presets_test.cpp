@@ -1,3 +1,4 @@
+#include "curve_test_support.h"
 #include "curves/presets.h"
 
 #include "curves/analysis.h"
@@ -15,22 +16,6 @@ namespace {
 
 const double kPi = glm::pi<double>();
 
-void expectNear(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_LE(glm::length(a - b), tol) << "(" << a.x << "," << a.y << "," << a.z << ") vs (" << b.x
-                                     << "," << b.y << "," << b.z << ")";
-}
-
-template <class F>
-void expectCurveError(F&& f, const std::string& input, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no CurveError thrown";
-  } catch (const CurveError& e) {
-    EXPECT_EQ(e.input(), input);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
-
 /// The curve's derivatives agree with central differences of its positions.
 void expectDerivativesMatchDifferences(const Curve& c) {
   const Interval dom = c.domain();
@@ -40,9 +25,9 @@ void expectDerivativesMatchDifferences(const Curve& c) {
     const CurveDerivs d = c.evaluate(t);
     const CurveDerivs m = c.evaluate(t - h), p = c.evaluate(t + h);
     const double scale = 1.0 + glm::length(d.d1) + glm::length(d.d2) + glm::length(d.d3);
-    expectNear(d.d1, (p.p - m.p) / (2 * h), 1e-6 * scale);
-    expectNear(d.d2, (p.d1 - m.d1) / (2 * h), 1e-6 * scale);
-    expectNear(d.d3, (p.d2 - m.d2) / (2 * h), 1e-6 * scale);
+    test::expectWithinDistance(d.d1, (p.p - m.p) / (2 * h), 1e-6 * scale);
+    test::expectWithinDistance(d.d2, (p.d1 - m.d1) / (2 * h), 1e-6 * scale);
+    test::expectWithinDistance(d.d3, (p.d2 - m.d2) / (2 * h), 1e-6 * scale);
   }
 }
 
@@ -63,15 +48,15 @@ TEST(Presets, CircleLiesOnItsCircle) {
   const CurveDerivs d = c->evaluate(0.1);
   EXPECT_GT(glm::dot(glm::cross(d.p - center, d.d1), normal), 0.0);
   EXPECT_NEAR(glm::length(d.d1), 2 * kPi * r, 1e-11);
-  expectNear(c->position(0.0), c->position(1.0), 1e-12);
+  test::expectWithinDistance(c->position(0.0), c->position(1.0), 1e-12);
   expectDerivativesMatchDifferences(*c);
 }
 
 TEST(Presets, DefaultCircleIsInTheXyPlane) {
   const auto c = makeCircle(Vec3(0.0), 1.0);
-  expectNear(c->position(0.0), Vec3(1, 0, 0), 1e-15);
-  expectNear(c->position(0.25), Vec3(0, 1, 0), 1e-15);
-  expectNear(c->position(0.5), Vec3(-1, 0, 0), 1e-15);
+  test::expectWithinDistance(c->position(0.0), Vec3(1, 0, 0), 1e-15);
+  test::expectWithinDistance(c->position(0.25), Vec3(0, 1, 0), 1e-15);
+  test::expectWithinDistance(c->position(0.5), Vec3(-1, 0, 0), 1e-15);
 }
 
 TEST(Presets, CircleArcLengthAndCurvature) {
@@ -95,7 +80,7 @@ TEST(Presets, HelixArcLengthAndCurvature) {
   for (double t : {0.0, 0.4, 1.7, 3.25}) {
     EXPECT_NEAR(curvature(*c, t), r / (r * r + b * b), 1e-12);
     const Vec3 p = c->position(t);
-    expectNear(p, center + Vec3(r * std::cos(2 * kPi * t), r * std::sin(2 * kPi * t), pitch * t),
+    test::expectWithinDistance(p, center + Vec3(r * std::cos(2 * kPi * t), r * std::sin(2 * kPi * t), pitch * t),
                1e-12);
   }
   expectDerivativesMatchDifferences(*c);
@@ -104,7 +89,7 @@ TEST(Presets, HelixArcLengthAndCurvature) {
 TEST(Presets, SpiralIsTheLecturesCurve) {
   const auto c = makeSpiral(-1.0, 7.0);
   EXPECT_EQ(c->kind(), "spiral");
-  for (double t : {-1.0, 0.0, 2.5, 7.0}) expectNear(c->position(t), Vec3(t, std::cos(t), std::sin(t)), 1e-15);
+  for (double t : {-1.0, 0.0, 2.5, 7.0}) test::expectWithinDistance(c->position(t), Vec3(t, std::cos(t), std::sin(t)), 1e-15);
   // |p'| = |(1, -sin t, cos t)| = sqrt 2, and it is a helix of radius 1, slope 1: kappa = 1/2.
   EXPECT_NEAR(arcLength(*c), 8.0 * std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(curvature(*c, 1.234), 0.5, 1e-14);
@@ -120,32 +105,32 @@ TEST(Presets, TransformCommutesWithEvaluation) {
   EXPECT_EQ(t->kind(), "helix");
   for (double s : {0.0, 0.7, 1.3, 2.0}) {
     const CurveDerivs d = c->evaluate(s), e = t->evaluate(s);
-    expectNear(e.p, a.applyPoint(d.p), 1e-12);
-    expectNear(e.d1, a.applyVector(d.d1), 1e-12);
-    expectNear(e.d2, a.applyVector(d.d2), 1e-11);
-    expectNear(e.d3, a.applyVector(d.d3), 1e-10);
+    test::expectWithinDistance(e.p, a.applyPoint(d.p), 1e-12);
+    test::expectWithinDistance(e.d1, a.applyVector(d.d1), 1e-12);
+    test::expectWithinDistance(e.d2, a.applyVector(d.d2), 1e-11);
+    test::expectWithinDistance(e.d3, a.applyVector(d.d3), 1e-10);
   }
   const auto cps = t->controlPoints();
   ASSERT_EQ(cps.size(), 2u);
-  expectNear(cps[1], a.applyPoint(c->position(2.0)), 1e-12);
+  test::expectWithinDistance(cps[1], a.applyPoint(c->position(2.0)), 1e-12);
   EXPECT_EQ(t->controlParams(), (std::vector<double>{0.0, 2.0}));
-  expectNear(c->clone()->position(0.3), c->position(0.3), 0.0);
+  test::expectWithinDistance(c->clone()->position(0.3), c->position(0.3), 0.0);
 }
 
 TEST(Presets, EvaluationClampsToTheDomain) {
   const auto c = makeSpiral(0.0, 1.0);
-  expectNear(c->position(-3.0), c->position(0.0), 0.0);
-  expectNear(c->position(9.0), c->position(1.0), 0.0);
+  test::expectWithinDistance(c->position(-3.0), c->position(0.0), 0.0);
+  test::expectWithinDistance(c->position(9.0), c->position(1.0), 0.0);
 }
 
 TEST(Presets, RejectBadInput) {
-  expectCurveError([] { makeCircle(Vec3(0.0), 0.0); }, "radius", "positive");
-  expectCurveError([] { makeCircle(Vec3(0.0), -1.0); }, "radius", "got -1");
-  expectCurveError([] { makeCircle(Vec3(0.0), 1.0, Vec3(0.0)); }, "normal", "non-zero");
-  expectCurveError([] { makeHelix(Vec3(0.0), 1.0, 0.1, 0.0); }, "turns", "positive");
-  expectCurveError([] { makeHelix(Vec3(0.0), std::nan(""), 0.1, 1.0); }, "radius", "positive");
-  expectCurveError([] { makeHelix(Vec3(0.0), 1.0, INFINITY, 1.0); }, "pitch", "finite");
-  expectCurveError([] { makeSpiral(2.0, 2.0); }, "t1", "t0 < t1");
+  test::expectCurveErrorContaining([] { makeCircle(Vec3(0.0), 0.0); }, "radius", "positive");
+  test::expectCurveErrorContaining([] { makeCircle(Vec3(0.0), -1.0); }, "radius", "got -1");
+  test::expectCurveErrorContaining([] { makeCircle(Vec3(0.0), 1.0, Vec3(0.0)); }, "normal", "non-zero");
+  test::expectCurveErrorContaining([] { makeHelix(Vec3(0.0), 1.0, 0.1, 0.0); }, "turns", "positive");
+  test::expectCurveErrorContaining([] { makeHelix(Vec3(0.0), std::nan(""), 0.1, 1.0); }, "radius", "positive");
+  test::expectCurveErrorContaining([] { makeHelix(Vec3(0.0), 1.0, INFINITY, 1.0); }, "pitch", "finite");
+  test::expectCurveErrorContaining([] { makeSpiral(2.0, 2.0); }, "t1", "t0 < t1");
 }
 
 }  // namespace

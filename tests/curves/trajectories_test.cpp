@@ -1,3 +1,4 @@
+#include "curve_test_support.h"
 #include "curves/trajectories.h"
 
 #include "curves/check.h"
@@ -15,22 +16,6 @@ namespace {
 const Vec3 kP0(1.0, 2.0, -0.5);
 const Vec3 kV0(3.0, 12.0, 1.5);
 const Vec3 kG(0.0, -9.81, 0.0);
-
-void expectNear(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_LE(glm::length(a - b), tol) << "(" << a.x << "," << a.y << "," << a.z << ") vs (" << b.x
-                                     << "," << b.y << "," << b.z << ")";
-}
-
-template <class F>
-void expectCurveError(F&& f, const std::string& input, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no CurveError thrown";
-  } catch (const CurveError& e) {
-    EXPECT_EQ(e.input(), input);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
 
 /// Independent reference: RK4 integration of p' = v, v' = g - k v from 0 to t.
 std::pair<Vec3, Vec3> integrateDrag(Vec3 p, Vec3 v, const Vec3& g, double k, double t, int steps) {
@@ -56,10 +41,10 @@ TEST(Trajectories, BallisticMatchesEquationsOfMotion) {
   for (int i = 0; i <= 50; ++i) {
     const double t = T * i / 50.0;
     const CurveDerivs d = c->evaluate(t);
-    expectNear(d.p, kP0 + kV0 * t + 0.5 * kG * t * t, 1e-12);
-    expectNear(d.d1, kV0 + kG * t, 1e-12);
-    expectNear(d.d2, kG, 1e-12);
-    expectNear(d.d3, Vec3(0.0), 1e-12);
+    test::expectWithinDistance(d.p, kP0 + kV0 * t + 0.5 * kG * t * t, 1e-12);
+    test::expectWithinDistance(d.d1, kV0 + kG * t, 1e-12);
+    test::expectWithinDistance(d.d2, kG, 1e-12);
+    test::expectWithinDistance(d.d3, Vec3(0.0), 1e-12);
   }
 }
 
@@ -72,23 +57,23 @@ TEST(Trajectories, BallisticIsOneQuadraticPiece) {
   EXPECT_EQ(pieces[0].t0, 0.0);
   EXPECT_EQ(pieces[0].t1, T);
   // Control points derived by hand: b1 is where the start tangent and end tangent meet.
-  expectNear(pieces[0].points[0], kP0, 1e-14);
-  expectNear(pieces[0].points[1], kP0 + kV0 * (T / 2), 1e-13);
+  test::expectWithinDistance(pieces[0].points[0], kP0, 1e-14);
+  test::expectWithinDistance(pieces[0].points[1], kP0 + kV0 * (T / 2), 1e-13);
   const Vec3 end = kP0 + kV0 * T + 0.5 * kG * T * T;
-  expectNear(pieces[0].points[2], end, 1e-13);
+  test::expectWithinDistance(pieces[0].points[2], end, 1e-13);
   const auto cps = c->controlPoints();
   ASSERT_EQ(cps.size(), 2u);
-  expectNear(cps[0], kP0, 1e-14);
-  expectNear(cps[1], end, 1e-13);
+  test::expectWithinDistance(cps[0], kP0, 1e-14);
+  test::expectWithinDistance(cps[1], end, 1e-13);
   EXPECT_EQ(c->controlParams(), (std::vector<double>{0.0, T}));
 }
 
 TEST(Trajectories, BallisticRejectsBadInput) {
-  expectCurveError([] { makeBallistic(kP0, kV0, kG, 0.0); }, "duration", "got 0");
-  expectCurveError([] { makeBallistic(kP0, kV0, kG, -2.0); }, "duration", "positive");
-  expectCurveError([] { makeBallistic(kP0, kV0, kG, std::nan("")); }, "duration", "positive");
-  expectCurveError([] { makeBallistic(kP0, Vec3(std::nan(""), 0, 0), kG, 1.0); }, "v0", "finite");
-  expectCurveError(
+  test::expectCurveErrorContaining([] { makeBallistic(kP0, kV0, kG, 0.0); }, "duration", "got 0");
+  test::expectCurveErrorContaining([] { makeBallistic(kP0, kV0, kG, -2.0); }, "duration", "positive");
+  test::expectCurveErrorContaining([] { makeBallistic(kP0, kV0, kG, std::nan("")); }, "duration", "positive");
+  test::expectCurveErrorContaining([] { makeBallistic(kP0, Vec3(std::nan(""), 0, 0), kG, 1.0); }, "v0", "finite");
+  test::expectCurveErrorContaining(
       [] { makeBallistic(kP0, kV0, Vec3(0, std::numeric_limits<double>::infinity(), 0), 1.0); },
       "gravity", "finite");
 }
@@ -102,13 +87,13 @@ TEST(Trajectories, DragSatisfiesOdeByFiniteDifferences) {
     const Vec3 v = (pp - pm) / (2 * h);
     const Vec3 a = (pp - 2.0 * p + pm) / (h * h);
     // a = g - k v, with v and a both from differences of positions only.
-    expectNear(a, kG - k * v, 1e-4);
+    test::expectWithinDistance(a, kG - k * v, 1e-4);
     const CurveDerivs d = c.evaluate(t);
-    expectNear(d.d1, v, 1e-6);
-    expectNear(d.d2, a, 1e-4);
-    expectNear(d.d2, kG - k * d.d1, 1e-12);
+    test::expectWithinDistance(d.d1, v, 1e-6);
+    test::expectWithinDistance(d.d2, a, 1e-4);
+    test::expectWithinDistance(d.d2, kG - k * d.d1, 1e-12);
     const Vec3 jerk = (c.evaluate(t + h).d2 - c.evaluate(t - h).d2) / (2 * h);
-    expectNear(d.d3, jerk, 1e-6);
+    test::expectWithinDistance(d.d3, jerk, 1e-6);
   }
 }
 
@@ -118,8 +103,8 @@ TEST(Trajectories, DragMatchesNumericalIntegration) {
     for (double t : {0.05, 0.9, 3.0}) {
       const auto [p, v] = integrateDrag(kP0, kV0, kG, k, t, 4000);
       const CurveDerivs d = c.evaluate(t);
-      expectNear(d.p, p, 1e-10);
-      expectNear(d.d1, v, 1e-10);
+      test::expectWithinDistance(d.p, p, 1e-10);
+      test::expectWithinDistance(d.d1, v, 1e-10);
     }
   }
 }
@@ -145,19 +130,19 @@ TEST(Trajectories, DragTendsToBallisticAsDragVanishes) {
   for (int i = 0; i <= 30; ++i) {
     const double t = T * i / 30.0;
     const CurveDerivs a = zero.evaluate(t), b = ballistic->evaluate(t);
-    expectNear(a.p, b.p, 1e-12);
-    expectNear(a.d1, b.d1, 1e-12);
-    expectNear(a.d2, b.d2, 1e-12);
+    test::expectWithinDistance(a.p, b.p, 1e-12);
+    test::expectWithinDistance(a.d1, b.d1, 1e-12);
+    test::expectWithinDistance(a.d2, b.d2, 1e-12);
   }
 }
 
 TEST(Trajectories, DragReachesTerminalVelocity) {
   const double k = 2.0;
   const DragTrajectory c(kP0, kV0, kG, k, 25.0);
-  expectNear(c.evaluate(25.0).d1, kG / k, 1e-12);
-  expectNear(c.evaluate(25.0).d2, Vec3(0.0), 1e-12);
+  test::expectWithinDistance(c.evaluate(25.0).d1, kG / k, 1e-12);
+  test::expectWithinDistance(c.evaluate(25.0).d2, Vec3(0.0), 1e-12);
   // Far along, p advances by g/k per second.
-  expectNear(c.position(25.0) - c.position(24.0), kG / k, 1e-12);
+  test::expectWithinDistance(c.position(25.0) - c.position(24.0), kG / k, 1e-12);
 }
 
 TEST(Trajectories, DragTransformedKeepsAffineFrame) {
@@ -173,21 +158,21 @@ TEST(Trajectories, DragTransformedKeepsAffineFrame) {
   for (double t : {0.0, 0.3, 1.1, 2.0}) {
     const CurveDerivs d = c.evaluate(t);
     const CurveDerivs e = ta->evaluate(t);
-    expectNear(e.p, a.applyPoint(d.p), 1e-12);
-    expectNear(e.d1, a.applyVector(d.d1), 1e-12);
-    expectNear(e.d2, a.applyVector(d.d2), 1e-12);
-    expectNear(tba->position(t), b.applyPoint(a.applyPoint(d.p)), 1e-12);
+    test::expectWithinDistance(e.p, a.applyPoint(d.p), 1e-12);
+    test::expectWithinDistance(e.d1, a.applyVector(d.d1), 1e-12);
+    test::expectWithinDistance(e.d2, a.applyVector(d.d2), 1e-12);
+    test::expectWithinDistance(tba->position(t), b.applyPoint(a.applyPoint(d.p)), 1e-12);
   }
-  expectNear(ta->controlPoints()[1], a.applyPoint(c.position(2.0)), 1e-12);
+  test::expectWithinDistance(ta->controlPoints()[1], a.applyPoint(c.position(2.0)), 1e-12);
   EXPECT_EQ(ta->kind(), "drag_trajectory");
-  expectNear(c.clone()->position(1.3), c.position(1.3), 0.0);
+  test::expectWithinDistance(c.clone()->position(1.3), c.position(1.3), 0.0);
 }
 
 TEST(Trajectories, DragRejectsBadInput) {
-  expectCurveError([] { DragTrajectory(kP0, kV0, kG, -0.1, 1.0); }, "drag", ">= 0");
-  expectCurveError([] { DragTrajectory(kP0, kV0, kG, std::nan(""), 1.0); }, "drag", ">= 0");
-  expectCurveError([] { DragTrajectory(kP0, kV0, kG, 0.1, 0.0); }, "duration", "positive");
-  expectCurveError([] { DragTrajectory(Vec3(std::nan(""), 0, 0), kV0, kG, 0.1, 1.0); }, "p0",
+  test::expectCurveErrorContaining([] { DragTrajectory(kP0, kV0, kG, -0.1, 1.0); }, "drag", ">= 0");
+  test::expectCurveErrorContaining([] { DragTrajectory(kP0, kV0, kG, std::nan(""), 1.0); }, "drag", ">= 0");
+  test::expectCurveErrorContaining([] { DragTrajectory(kP0, kV0, kG, 0.1, 0.0); }, "duration", "positive");
+  test::expectCurveErrorContaining([] { DragTrajectory(Vec3(std::nan(""), 0, 0), kV0, kG, 0.1, 1.0); }, "p0",
                    "finite");
 }
 
