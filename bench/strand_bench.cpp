@@ -19,7 +19,9 @@
 #include "bench/raw_embree.h"
 #include "bench/strand_field.h"
 
+#include "geometry/curve_lowering.h"
 #include "geometry/embree_scene.h"
+#include "geometry/flat_tessellation.h"
 #include "render/renderer.h"
 
 #include <tbb/info.h>
@@ -286,9 +288,15 @@ int runChild(const Options& o) {
 
   int status = 0;
   if (o.raw != "none") {
-    const auto& ets = dynamic_cast<const EmbreeTraceableScene&>(*scene);
+    // The same lowered curves as curvetrace's scene (which keeps only what it traces).
+    std::vector<CurveBuffers> lowered;
+    lowered.reserve(desc.curves.size());
+    for (std::size_t i = 0; i < desc.curves.size(); ++i) {
+      lowered.push_back(lowerCurve(desc.curves[i], static_cast<std::uint32_t>(i)));
+      if (lowered.back().style == CurveStyle::Flat) prepareFlatCurve(lowered.back(), desc.camera, params.height);
+    }
     std::vector<const CurveBuffers*> curves;
-    for (std::size_t i = 0; i < desc.curves.size(); ++i) curves.push_back(&ets.curveBuffers(i));
+    for (const CurveBuffers& b : lowered) curves.push_back(&b);
     const CameraRays rays = makeCameraRays(desc);
     emit("rays", static_cast<double>(rays.size()));
     // The comparison runs on o.ratioThreads threads (1 by default) and counts CPU time.

@@ -6,6 +6,7 @@
 
 #include "geometry/embree_scene.h"
 
+#include "curves/check.h"
 #include "geometry/ray_offset.h"
 
 #include <glm/geometric.hpp>
@@ -109,9 +110,14 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
   }
 
   switch (g.kind) {
-    case GeomKind::Curve:
-      fillCurveHit(tracedCurve(g.index), prim, rh.hit.u, x, dn, ngEmbree, hit);
+    case GeomKind::Curve:  // every curve with a geometry of its own moves: handled above
+      CT_CHECK(false && "static curves are drawn in groups");
       return;
+    case GeomKind::CurveGroup: {
+      const CurveGroup& group = m_groups[g.index];
+      fillCurveHit(group.drawn, group.curveOf[prim], prim, rh.hit.u, x, dn, ngEmbree, hit);
+      return;
+    }
     case GeomKind::AuxSpheres: {
       const AuxSphere& s = m_aux[prim];
       const Vec3 n = safeNormalize(x - s.center, ngEmbree);
@@ -187,8 +193,9 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
   }
 }
 
-void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t prim, double uEmbree, const Vec3& x,
-                                        const Vec3& d, const Vec3& ng, SurfaceHit& hit) const {
+void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim,
+                                        double uEmbree, const Vec3& x, const Vec3& d, const Vec3& ng,
+                                        SurfaceHit& hit) const {
   // One basis change for the projection and the evaluation (this runs once per curve hit).
   const std::array<glm::dvec4, 4> bz = segmentBezier(b, prim);
   const double u = projectOntoBezier(bz, x, uEmbree);
@@ -197,9 +204,9 @@ void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t pri
   const Vec3 tangent = speed1 > 0.0 && std::isfinite(speed1) ? sp.d1 / speed1 : anyPerpendicular(ng);
   const Vec3 radial = perpendicularPart(x - sp.p, tangent, ng);
   hit.kind = SurfaceHit::Kind::Curve;
-  hit.curveIndex = b.curveIndex;
+  hit.curveIndex = curve;
   hit.curveParam = b.segmentRange[prim].at(u);
-  hit.material = m_curveInfo[b.curveIndex].material;
+  hit.material = m_curveInfo[curve].material;
   hit.radius = static_cast<float>(sp.r);
 
   switch (b.style) {

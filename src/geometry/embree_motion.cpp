@@ -263,10 +263,6 @@ void EmbreeTraceableScene::bindMovingCurve(RTCGeometry g, std::size_t curve) {
 
 void EmbreeTraceableScene::commitMovingGeometries() {
   if (m_moving.empty()) return;
-  // Curve geometries were made with the static ones (geomID = curve index); mark them.
-  for (std::size_t c = 0; c < m_curveInfo.size(); ++c) {
-    if (m_curveInfo[c].moving >= 0) m_geoms[c].part = m_curveInfo[c].moving;
-  }
   RTCDevice dev = m_device.get();
   constexpr unsigned vec4Size = sizeof(glm::vec4);
   for (std::size_t pi = 0; pi < m_moving.size(); ++pi) {
@@ -274,7 +270,8 @@ void EmbreeTraceableScene::commitMovingGeometries() {
     RTCGeometryType type = RTC_GEOMETRY_TYPE_SPHERE_POINT;
     RTCFormat vertexFormat = RTC_FORMAT_FLOAT4;
     switch (p.kind) {
-      case GeomKind::Curve:
+      case GeomKind::Curve:  // made with the static curves (embree_scene.cpp)
+      case GeomKind::CurveGroup:
         continue;
       case GeomKind::AuxSpheres:
       case GeomKind::ObjectSpheres:
@@ -357,9 +354,11 @@ void EmbreeTraceableScene::fillMovingHit(const Ray& ray, const RTCRayHit& rh, co
   const Affine a = p.at(ray.time);
   const std::uint32_t prim = rh.hit.primID;
   switch (p.kind) {
+    case GeomKind::CurveGroup:  // groups hold static curves only
+      return;
     case GeomKind::Curve: {
       // The one segment hit, with its control points where Embree had them at this time.
-      const CurveBuffers& b = tracedCurve(p.owner);
+      const CurveBuffers& b = p.curve;
       CurveBuffers seg;
       seg.curveIndex = b.curveIndex;
       seg.basis = b.basis;
@@ -378,7 +377,7 @@ void EmbreeTraceableScene::fillMovingHit(const Ray& ray, const RTCRayHit& rh, co
       seg.indices = {0};
       if (!b.flags.empty()) seg.flags = {b.flags[prim]};
       seg.segmentRange = {b.segmentRange[prim]};
-      fillCurveHit(seg, 0, rh.hit.u, x, d, ng, hit);
+      fillCurveHit(seg, p.owner, 0, rh.hit.u, x, d, ng, hit);
       return;
     }
     case GeomKind::AuxSpheres: {

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -105,7 +106,8 @@ std::unique_ptr<TraceableScene> TraceableScene::build(const SceneDesc& desc, con
 }
 
 EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const GeometryOptions& options,
-                                           const std::function<void(const std::string&)>& warn) {
+                                           const std::function<void(const std::string&)>& warn)
+    : m_threads(options.threads) {
   const auto start = std::chrono::steady_clock::now();
   std::string config = "verbose=0";
   if (options.threads > 0) config += ",threads=" + std::to_string(options.threads);
@@ -126,8 +128,15 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   addOverlays(desc);
   addObjects(desc);
   splitMovingGeometry(desc);
+  for (std::size_t i = 0; i < m_curves.size(); ++i) {
+    m_stats.curveSegments += m_curves[i].segmentCount();
+    m_stats.tracedSegments += tracedCurve(i).segmentCount();
+  }
   commitGeometries();
   commitMovingGeometries();
+  // The geometries hold everything hits need from here on.
+  m_curves = {};
+  m_drawn = {};
   const auto bvhStart = std::chrono::steady_clock::now();
   m_stats.lowerSeconds = std::chrono::duration<double>(bvhStart - start).count();
   rtcCommitScene(m_scene.get());
@@ -143,11 +152,8 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   }
 
   m_stats.isa = detectIsa(m_device.get());
-  for (std::size_t i = 0; i < m_curves.size(); ++i) {
-    m_stats.curveSegments += m_curves[i].segmentCount();
-    m_stats.tracedSegments += tracedCurve(i).segmentCount();
-    m_stats.bytes += m_curves[i].bytes() + m_drawn[i].bytes();
-  }
+  for (const CurveGroup& g : m_groups) m_stats.bytes += g.drawn.bytes() + g.curveOf.size() * sizeof(std::uint32_t);
+  for (const auto& p : m_moving) m_stats.bytes += p->curve.bytes();
   m_stats.bytes += m_auxVertices.size() * sizeof(glm::vec4) + m_aux.size() * sizeof(AuxSphere);
   for (const LineSet* s : {&m_lines, &m_cones}) {
     m_stats.bytes += s->vertices.size() * sizeof(glm::vec4) + s->indices.size() * sizeof(std::uint32_t) +
@@ -192,12 +198,7 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
     }
   };
   // Curves are independent; the result does not depend on the order or thread count.
-  if (options.threads == 1 || n < 2) {
-    for (std::size_t i = 0; i < n; ++i) lowerOne(i);
-  } else {
-    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-    arena.execute([&] { tbb::parallel_for(std::size_t{0}, n, lowerOne); });
-  }
+  parallelFor(n, lowerOne);
   // Warnings in curve order, one per curve at most.
   if (warn) {
     for (const auto& w : warnings) {
@@ -206,10 +207,23 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
   }
 }
 
+void EmbreeTraceableScene::parallelFor(std::size_t n, const std::function<void(std::size_t)>& body) const {
+  if (m_threads == 1 || n < 2) {
+    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
+  }
+  tbb::task_arena arena(m_threads > 0 ? m_threads : tbb::task_arena::automatic);
+  arena.execute([&] { tbb::parallel_for(std::size_t{0}, n, body); });
+}
+
 void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
-  for (std::size_t i = 0; i < m_curves.size(); ++i) {
+  // Each curve's spheres are found on its own (in parallel), then appended in curve order.
+  std::vector<std::vector<AuxSphere>> perCurve(m_curves.size());
+  parallelFor(m_curves.size(), [&](std::size_t i) {
     const CurveBuffers& b = m_curves[i];
-    if (b.style != CurveStyle::Round || b.segmentCount() == 0) continue;
+    // Embree's round linear curves already have spheres at both ends and at the
+    // joints (given the neighbour flags); they cannot be drawn open.
+    if (b.style != CurveStyle::Round || b.segmentCount() == 0 || b.basis == CurveBasis::Linear) return;
     const CurveDesc& cd = desc.curves[i];
     const std::size_t m = b.segmentCount();
     const SegmentPoint s0 = evaluateSegment(b, 0, 0.0);
@@ -217,6 +231,7 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
     const Vec3 t0 = safeNormalize(s0.d1), t1 = safeNormalize(s1.d1);
     const double tol = 1e-6 * (maxAbs(s0.p) + b.maxRadius);
     const bool closed = glm::length(s0.p - s1.p) <= tol && glm::dot(t0, t1) > 0.9999;
+    std::vector<AuxSphere>& out = perCurve[i];
     auto add = [&](const SegmentPoint& s, const Vec3& axis, const Vec3& tangent, double param) {
       if (!(s.r > 0.0)) return;
       AuxSphere a;
@@ -227,12 +242,8 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
       a.curveIndex = static_cast<std::uint32_t>(i);
       a.param = param;
       a.material = cd.material;
-      m_aux.push_back(a);
-      m_auxVertices.push_back(xyzr(s.p, s.r));
+      out.push_back(a);
     };
-    // Embree's round linear curves already have spheres at both ends and at the
-    // joints (given the neighbour flags); they cannot be drawn open.
-    if (b.basis == CurveBasis::Linear) continue;
     // Swept circles end in open rims: hemispheres facing out along the end tangents.
     if (cd.endCaps && !closed) {
       add(s0, -t0, t0, b.segmentRange.front().t0);
@@ -249,6 +260,16 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
       SegmentPoint joint = a;
       joint.r = std::max(a.r, c.r);
       add(joint, Vec3(0.0), safeNormalize(ta + tc), b.segmentRange[s].t1);
+    }
+  });
+  std::size_t total = m_aux.size();
+  for (const auto& spheres : perCurve) total += spheres.size();
+  m_aux.reserve(total);
+  m_auxVertices.reserve(total);
+  for (const auto& spheres : perCurve) {
+    for (const AuxSphere& a : spheres) {
+      m_aux.push_back(a);
+      m_auxVertices.push_back(xyzr(a.center, a.radius));
     }
   }
 }
@@ -349,34 +370,7 @@ std::uint32_t EmbreeTraceableScene::attach(RTCGeometry g, GeomKind kind, std::ui
 void EmbreeTraceableScene::commitGeometries() {
   RTCDevice dev = m_device.get();
   constexpr unsigned vec4Size = sizeof(glm::vec4);
-  // Curves first, so that a curve's geomID is its index.
-  for (std::size_t i = 0; i < m_curves.size(); ++i) {
-    const CurveBuffers& b = tracedCurve(i);
-    GeometryRef g(rtcNewGeometry(dev, curveGeometryType(b.basis, b.style)));
-    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, b.vertices.data(), 0,
-                               vec4Size, b.vertices.size());
-    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, b.indices.data(), 0,
-                               sizeof(std::uint32_t), b.indices.size());
-    if (!b.tangents.empty()) {
-      rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_TANGENT, 0, RTC_FORMAT_FLOAT4, b.tangents.data(), 0,
-                                 vec4Size, b.tangents.size());
-    }
-    if (!b.normals.empty()) {
-      rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_NORMAL, 0, RTC_FORMAT_FLOAT3, b.normals.data(), 0,
-                                 vec4Size, b.normals.size());
-    }
-    if (!b.flags.empty()) {
-      rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, b.flags.data(), 0, 1,
-                                 b.flags.size());
-    }
-    if (m_curveInfo[i].moving >= 0) bindMovingCurve(g.get(), i);
-    if (b.style == CurveStyle::Flat) {
-      const CurveInfo& info = m_curveInfo[i];
-      rtcSetGeometryTessellationRate(g.get(), static_cast<float>(&b == &m_curves[i] ? info.tessellationRate : info.drawnRate));
-    }
-    attach(g.get(), GeomKind::Curve, static_cast<std::uint32_t>(i));
-    m_errors.throwIfError("creating a curve geometry");
-  }
+  commitCurveGroups();
   if (!m_aux.empty()) {
     GeometryRef g(rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_SPHERE_POINT));
     rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, m_auxVertices.data(), 0,
@@ -422,6 +416,122 @@ void EmbreeTraceableScene::commitGeometries() {
     attach(g.get(), GeomKind::Mesh, static_cast<std::uint32_t>(i));
   }
   m_errors.throwIfError("creating the geometries");
+}
+
+void EmbreeTraceableScene::commitCurveGroups() {
+  RTCDevice dev = m_device.get();
+  constexpr unsigned vec4Size = sizeof(glm::vec4);
+  auto bindBuffers = [&](RTCGeometry g, const CurveBuffers& b) {
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, b.vertices.data(), 0, vec4Size,
+                               b.vertices.size());
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, b.indices.data(), 0,
+                               sizeof(std::uint32_t), b.indices.size());
+    if (!b.tangents.empty()) {
+      rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_TANGENT, 0, RTC_FORMAT_FLOAT4, b.tangents.data(), 0, vec4Size,
+                                 b.tangents.size());
+    }
+    if (!b.normals.empty()) {
+      rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_NORMAL, 0, RTC_FORMAT_FLOAT3, b.normals.data(), 0, vec4Size,
+                                 b.normals.size());
+    }
+    if (!b.flags.empty()) {
+      rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, b.flags.data(), 0, 1,
+                                 b.flags.size());
+    }
+  };
+  // Static curves are appended to their group in curve order, so the buffers (and the
+  // image) do not depend on the thread count; a moving curve keeps a geometry of its own,
+  // since Embree's time steps belong to a whole geometry.
+  std::map<std::tuple<CurveBasis, CurveStyle, int>, std::size_t> groupOf;
+  // Where each static curve goes: its group and its first vertex and segment there.
+  struct Slot {
+    std::size_t group = 0, vertex = 0, segment = 0;
+  };
+  std::vector<Slot> slots(m_curves.size());
+  std::vector<std::size_t> vertexCount, segmentCount;
+  for (std::size_t i = 0; i < m_curves.size(); ++i) {
+    const CurveBuffers& b = tracedCurve(i);
+    if (b.segmentCount() == 0) continue;
+    const CurveInfo& info = m_curveInfo[i];
+    const int rate = b.style != CurveStyle::Flat ? 0 : &b == &m_curves[i] ? info.tessellationRate : info.drawnRate;
+    if (info.moving >= 0) {
+      MovingPart& part = *m_moving[static_cast<std::size_t>(info.moving)];
+      part.curve = b;
+      GeometryRef g(rtcNewGeometry(dev, curveGeometryType(b.basis, b.style)));
+      bindBuffers(g.get(), part.curve);
+      bindMovingCurve(g.get(), i);
+      if (b.style == CurveStyle::Flat) rtcSetGeometryTessellationRate(g.get(), static_cast<float>(rate));
+      attach(g.get(), GeomKind::Curve, static_cast<std::uint32_t>(i));
+      m_geoms.back().part = info.moving;
+      ++m_movingCurveCount;
+      m_errors.throwIfError("creating a moving curve geometry");
+      continue;
+    }
+    const auto [it, fresh] = groupOf.try_emplace({b.basis, b.style, rate}, m_groups.size());
+    if (fresh) {
+      CurveGroup& g = m_groups.emplace_back();
+      g.drawn.basis = b.basis;
+      g.drawn.style = b.style;
+      g.drawn.minRadius = b.minRadius;
+      g.tessellationRate = rate;
+      vertexCount.push_back(0);
+      segmentCount.push_back(0);
+    }
+    const std::size_t gi = it->second;
+    slots[i] = {gi, vertexCount[gi], segmentCount[gi]};
+    vertexCount[gi] += b.vertices.size();
+    segmentCount[gi] += b.segmentCount();
+    CurveBuffers& d = m_groups[gi].drawn;
+    d.minRadius = std::min(d.minRadius, b.minRadius);
+    d.maxRadius = std::max(d.maxRadius, b.maxRadius);
+    // A basis and style fix which per-vertex and per-segment arrays a curve has.
+    if (fresh) {
+      d.tangents.resize(b.tangents.empty() ? 0 : 1);
+      d.normals.resize(b.normals.empty() ? 0 : 1);
+      d.flags.resize(b.flags.empty() ? 0 : 1);
+    }
+    CT_CHECK(d.tangents.empty() == b.tangents.empty() && d.normals.empty() == b.normals.empty() &&
+             d.flags.empty() == b.flags.empty());
+  }
+  for (std::size_t gi = 0; gi < m_groups.size(); ++gi) {
+    CurveGroup& g = m_groups[gi];
+    CurveBuffers& d = g.drawn;
+    d.vertices.resize(vertexCount[gi]);
+    if (!d.tangents.empty()) d.tangents.resize(vertexCount[gi]);
+    if (!d.normals.empty()) d.normals.resize(vertexCount[gi]);
+    d.indices.resize(segmentCount[gi]);
+    if (!d.flags.empty()) d.flags.resize(segmentCount[gi]);
+    d.segmentRange.resize(segmentCount[gi]);
+    g.curveOf.resize(segmentCount[gi]);
+  }
+  // Every curve has its own slots: the copies are independent.
+  parallelFor(m_curves.size(), [&](std::size_t i) {
+    const CurveBuffers& b = tracedCurve(i);
+    if (b.segmentCount() == 0 || m_curveInfo[i].moving >= 0) return;
+    const Slot& at = slots[i];
+    CurveGroup& g = m_groups[at.group];
+    CurveBuffers& d = g.drawn;
+    std::copy(b.vertices.begin(), b.vertices.end(), d.vertices.begin() + static_cast<std::ptrdiff_t>(at.vertex));
+    std::copy(b.tangents.begin(), b.tangents.end(), d.tangents.begin() + static_cast<std::ptrdiff_t>(at.vertex));
+    std::copy(b.normals.begin(), b.normals.end(), d.normals.begin() + static_cast<std::ptrdiff_t>(at.vertex));
+    const auto segment = static_cast<std::ptrdiff_t>(at.segment);
+    const auto base = static_cast<std::uint32_t>(at.vertex);
+    std::transform(b.indices.begin(), b.indices.end(), d.indices.begin() + segment,
+                   [base](std::uint32_t first) { return base + first; });
+    std::copy(b.flags.begin(), b.flags.end(), d.flags.begin() + segment);
+    std::copy(b.segmentRange.begin(), b.segmentRange.end(), d.segmentRange.begin() + segment);
+    std::fill_n(g.curveOf.begin() + segment, b.segmentCount(), static_cast<std::uint32_t>(i));
+  });
+  for (std::size_t gi = 0; gi < m_groups.size(); ++gi) {
+    const CurveGroup& group = m_groups[gi];
+    GeometryRef g(rtcNewGeometry(dev, curveGeometryType(group.drawn.basis, group.drawn.style)));
+    bindBuffers(g.get(), group.drawn);
+    if (group.drawn.style == CurveStyle::Flat) {
+      rtcSetGeometryTessellationRate(g.get(), static_cast<float>(group.tessellationRate));
+    }
+    attach(g.get(), GeomKind::CurveGroup, static_cast<std::uint32_t>(gi));
+    m_errors.throwIfError("creating a curve geometry");
+  }
 }
 
 void EmbreeTraceableScene::auxSphereFilter(const RTCFilterFunctionNArguments* args) {

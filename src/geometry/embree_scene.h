@@ -1,6 +1,7 @@
 #pragma once
-// TraceableScene on Embree 3.13: one curve geometry per CurveDesc (shared
-// vertex/index buffers from curve_lowering), one sphere geometry for all end
+// TraceableScene on Embree 3.13: the static curves merged into one curve geometry
+// per Embree curve type (basis, cross-section and, for flat curves, tessellation
+// rate), one geometry per moving curve, one sphere geometry for all end
 // caps, kink joints and overlay points, one round-linear geometry for all
 // control polygons and arrow shafts, one cone geometry for all arrow heads,
 // one sphere and one quad geometry for the objects and one triangle geometry
@@ -34,16 +35,16 @@ class EmbreeTraceableScene final : public TraceableScene {
   Aabb bounds() const override { return m_bounds; }
   const BuildStats& stats() const override { return m_stats; }
 
-  /// The lowered buffers of SceneDesc::curves[curve] (tests, benchmarks).
-  const CurveBuffers& curveBuffers(std::size_t curve) const { return m_curves.at(curve); }
   /// The flat-curve tessellation rate chosen for a curve (0 unless its style is Flat).
   int tessellationRate(std::size_t curve) const { return m_curveInfo.at(curve).tessellationRate; }
+  /// Embree geometries holding curves: one per curve type of the static curves, plus one per moving curve.
+  std::size_t curveGeometryCount() const { return m_groups.size() + m_movingCurveCount; }
 
  private:
-  enum class GeomKind : std::uint8_t { Curve, AuxSpheres, OverlayLines, OverlayCones, ObjectSpheres, Quads, Mesh };
+  enum class GeomKind : std::uint8_t { Curve, CurveGroup, AuxSpheres, OverlayLines, OverlayCones, ObjectSpheres, Quads, Mesh };
   struct GeomInfo {
     GeomKind kind;
-    std::uint32_t index;  ///< curve index (Curve) or mesh index (Mesh)
+    std::uint32_t index;  ///< curve index (Curve), group index (CurveGroup) or mesh index (Mesh)
     std::int32_t part = -1;  ///< index into m_moving for geometry that moves (embree_motion.cpp)
   };
   struct CurveInfo {
@@ -63,6 +64,13 @@ class EmbreeTraceableScene final : public TraceableScene {
     double param = 0.0;
     int material = 0;
     bool overlay = false;
+  };
+  /// Static curves of one Embree curve type, drawn as one geometry: one geometry for
+  /// 10^5 strands builds and traces 1.2-1.7x faster than 10^5 geometries (docs/performance.md).
+  struct CurveGroup {
+    CurveBuffers drawn;                  ///< the traced segments of all its curves, indices rebased
+    std::vector<std::uint32_t> curveOf;  ///< per segment: index into SceneDesc::curves
+    int tessellationRate = 0;            ///< flat curves: the rate all of them asked for
   };
   /// One linear segment of an overlay tube or cone.
   struct LineRecord {
@@ -95,6 +103,9 @@ class EmbreeTraceableScene final : public TraceableScene {
   void addOverlays(const SceneDesc& desc);
   void addObjects(const SceneDesc& desc);
   void commitGeometries();
+  void commitCurveGroups();
+  /// body(i) for i in [0, n) on the build's threads (in order on one thread).
+  void parallelFor(std::size_t n, const std::function<void(std::size_t)>& body) const;
   std::uint32_t attach(RTCGeometry g, GeomKind kind, std::uint32_t index);
   static void auxSphereFilter(const RTCFilterFunctionNArguments* args);
 
@@ -113,6 +124,7 @@ class EmbreeTraceableScene final : public TraceableScene {
     std::vector<std::array<std::uint32_t, 4>> quads;
     MeshData mesh;                      ///< Mesh
     ObjectPrim prim;                    ///< ObjectSpheres, Quads
+    CurveBuffers curve;                 ///< Curve: the segments as traced, rest pose
     std::vector<std::vector<glm::vec4>> stepVertices, stepTangents, stepNormals;
     /// The affine map Embree's linear interpolation of the step buffers amounts to at ray time.
     Affine at(float time) const;
@@ -126,22 +138,26 @@ class EmbreeTraceableScene final : public TraceableScene {
 
   // Hits (embree_hits.cpp).
   void fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceHit& hit) const;
-  void fillCurveHit(const CurveBuffers& b, std::uint32_t prim, double u, const Vec3& x, const Vec3& d,
-                    const Vec3& ng, SurfaceHit& hit) const;
+  void fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim, double u, const Vec3& x,
+                    const Vec3& d, const Vec3& ng, SurfaceHit& hit) const;
 
   EmbreeErrorLog m_errors;  // first member: outlives the device that calls it
+  int m_threads = 0;        ///< GeometryOptions::threads, for the build
   DeviceRef m_device;
   SceneRef m_scene;
   std::vector<GeomInfo> m_geoms;  ///< indexed by geomID
 
+  // The lowered buffers of each curve and the split pieces Embree draws for it (curve_split.h;
+  // empty: the lowered ones). Only while building: the geometries keep what hits need.
   std::vector<CurveBuffers> m_curves;
-  /// The split pieces Embree draws for curve i (curve_split.h); empty: m_curves[i] itself.
   std::vector<CurveBuffers> m_drawn;
-  /// What Embree draws for curve i (moving curves are drawn as lowered).
+  /// What Embree draws for curve i (moving curves are drawn as lowered). Only while building.
   const CurveBuffers& tracedCurve(std::size_t i) const {
     return m_drawn[i].indices.empty() || m_curveInfo[i].moving >= 0 ? m_curves[i] : m_drawn[i];
   }
   std::vector<CurveInfo> m_curveInfo;
+  std::vector<CurveGroup> m_groups;
+  std::size_t m_movingCurveCount = 0;
   std::vector<glm::vec4> m_auxVertices;
   std::vector<AuxSphere> m_aux;
   LineSet m_lines;  ///< round linear: control polygons, arrow shafts

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 namespace ct {
 namespace {
@@ -492,6 +493,47 @@ TEST(EmbreeScene, StatsCountSegmentsAndIsa) {
   EXPECT_GT(s.bytes, s.curveSegments * 16);
   EXPECT_FALSE(s.isa.empty());
   EXPECT_GE(s.seconds, 0.0);
+}
+
+TEST(EmbreeScene, StaticCurvesOfOneTypeShareAGeometryAndKeepTheirIdentity) {
+  // 60 straight tubes along x at y = 0.5 k: round, with every third one flat, three
+  // materials in turn, and lengths that make the split give 1 to 4 pieces.
+  std::vector<CurveDesc> curves;
+  SceneDesc desc;
+  const int n = 60;
+  for (int k = 0; k < n; ++k) {
+    const double half = 0.3 + 0.1 * (k % 7);
+    const double y = 0.5 * k;
+    CurveDesc c = curveDesc(makeBezier({Vec3(-half, y, 0), Vec3(-half / 3, y, 0), Vec3(half / 3, y, 0), Vec3(half, y, 0)}),
+                            0.05, k % 3 == 2 ? Shape::Flat : Shape::Round);
+    c.material = k % 3;
+    curves.push_back(std::move(c));
+  }
+  desc = sceneWith(std::move(curves));
+  desc.materials.resize(3);
+  desc.camera = test::orthoCamera(40.0);
+  auto built = build(desc);
+  const auto& scene = dynamic_cast<const EmbreeTraceableScene&>(*built.scene);
+  // One geometry for the round tubes, and one per tessellation rate among the flat ones.
+  std::set<int> rates;
+  for (int k = 2; k < n; k += 3) rates.insert(scene.tessellationRate(static_cast<std::size_t>(k)));
+  EXPECT_EQ(scene.curveGeometryCount(), 1 + rates.size());
+  EXPECT_GT(built.scene->stats().tracedSegments, built.scene->stats().curveSegments);  // some were split
+  for (int k = 0; k < n; ++k) {
+    const double half = 0.3 + 0.1 * (k % 7);
+    for (double x : {-0.9 * half, 0.2 * half, 0.8 * half}) {
+      SurfaceHit hit;
+      ASSERT_TRUE(built.scene->intersect(ray({static_cast<float>(x), static_cast<float>(0.5 * k), 5.0f}, {0, 0, -1}), hit))
+          << "curve " << k << " x " << x;
+      EXPECT_EQ(hit.kind, SurfaceHit::Kind::Curve);
+      EXPECT_EQ(hit.curveIndex, static_cast<std::uint32_t>(k));
+      EXPECT_EQ(hit.material, k % 3);
+      // x = half (2 t - 1): the parameter is the tube's own, not a merged buffer's.
+      EXPECT_NEAR(hit.curveParam, 0.5 * (x / half + 1.0), 1e-5) << "curve " << k;
+      // A round tube's front at z = r; a ray-facing ribbon lies in the plane of its axis.
+      EXPECT_NEAR(hit.distance, k % 3 == 2 ? 5.0 : 5.0 - 0.05, 1e-4) << "curve " << k;
+    }
+  }
 }
 
 }  // namespace

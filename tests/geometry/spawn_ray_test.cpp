@@ -74,6 +74,10 @@ std::vector<SurfaceHit> hitsOnCurves(const TraceableScene& scene, const SceneDes
   return out;
 }
 
+/// Whether two hits lie on the same tube or ribbon of the same curve (static curves of
+/// one type share an Embree geometry; end caps and joints are a geometry of their own).
+bool sameSurface(const SurfaceHit& a, const SurfaceHit& b) { return a.geomID == b.geomID && a.curveIndex == b.curveIndex; }
+
 /// Ray a naive renderer would start: at the hit point with tnear = 0.
 Ray naive(const SurfaceHit& h, const Vec3f& dir) { return ray(h.position, dir); }
 
@@ -87,7 +91,7 @@ int selfHits(const TraceableScene& scene, const std::vector<SurfaceHit>& hits, S
       const Vec3f dir = cosine ? s.cosineAround(h.geometricNormal) : s.hemisphere(h.geometricNormal);
       SurfaceHit again;
       const Ray r = make(h, dir);
-      if (scene.intersect(r, again) && again.geomID == h.geomID &&
+      if (scene.intersect(r, again) && sameSurface(again, h) &&
           again.distance * glm::length(r.direction) < maxDistance) {
         ++count;
       }
@@ -126,7 +130,7 @@ TEST(SpawnRay, NoLeakThroughRoundTubes) {
     const float eps = surfaceOffset(h.position, h.radius, scale);
     if (!built.scene->intersect(built.scene->spawnRay(h, in), far) || far.curveIndex != h.curveIndex) {
       ++escaped;
-    } else if (far.geomID == h.geomID && std::abs(far.distance - 2.0f * h.radius) > 2.0f * eps + 1e-4f * h.radius) {
+    } else if (sameSurface(far, h) && std::abs(far.distance - 2.0f * h.radius) > 2.0f * eps + 1e-4f * h.radius) {
       ++wrongDistance;  // (from an end cap the ray goes on into the tube: no fixed distance)
     }
     // Into the tube at up to 60 degrees from the inward normal.
@@ -175,7 +179,7 @@ TEST(SpawnRay, FlatRibbonsDoNotMeetThemselvesNearby) {
       const Vec3f dir = s.unitVector();  // any direction: a ribbon has no inside
       SurfaceHit x;
       ++rays;
-      if (built.scene->intersect(built.scene->spawnRay(h, dir), x) && x.geomID == h.geomID) {
+      if (built.scene->intersect(built.scene->spawnRay(h, dir), x) && sameSurface(x, h)) {
         ++anywhere;
         if (x.distance < 2.0f * h.radius) ++near;
       }
@@ -196,7 +200,7 @@ TEST(SpawnRay, NormalOrientedRibbonsBothSides) {
     for (int k = 0; k < 8; ++k) {
       const Vec3f dir = s.unitVector();  // either side of the ribbon
       SurfaceHit x;
-      if (built.scene->intersect(built.scene->spawnRay(h, dir), x) && x.geomID == h.geomID) ++again;
+      if (built.scene->intersect(built.scene->spawnRay(h, dir), x) && sameSurface(x, h)) ++again;
     }
   }
   EXPECT_EQ(again, 0);
@@ -270,7 +274,7 @@ TEST(SpawnRay, ShadowRaysStopShortOfTheTarget) {
     const Ray r = built.scene->spawnRayTo(h, out);
     SurfaceHit x;
     const bool blocked = built.scene->intersect(r, x);
-    EXPECT_FALSE(blocked && x.geomID == h.geomID) << "shadow ray re-hit its tube";
+    EXPECT_FALSE(blocked && sameSurface(x, h)) << "shadow ray re-hit its tube";
     EXPECT_EQ(blocked, built.scene->occluded(r));
     if (!blocked) ++unoccluded;
     // Towards a point on the light sphere's surface: the light itself is not reported.
