@@ -224,11 +224,9 @@ int runChild(const Options& o) {
   const double rssGen = procStatusMiB("VmRSS:");
   emit("rss_desc_mib", rssGen - rssStart);
 
-  GeometryOptions geo;
-  geo.imageHeight = params.height;
-  geo.threads = threads;
-  geo.split.enabled = o.split;
-  geo.split.lengthRatio = o.splitRatio;
+  desc.geometry.split = o.split;
+  desc.geometry.splitLengthRatio = o.splitRatio;
+  const GeometryOptions geo = geometryOptionsFor(desc, threads);
   t0 = Clock::now();
   const double buildCpu0 = processCpuSeconds();
   const auto scene = TraceableScene::build(desc, geo, {});

@@ -123,9 +123,7 @@ int runRender(const RenderCliOptions& o) {
     ~Restore() { removeInterruptHandlers(); }
   } restore;
 
-  GeometryOptions geo;
-  geo.imageHeight = desc.film.height;
-  geo.threads = o.threads.value_or(0);
+  const GeometryOptions geo = geometryOptionsFor(desc, o.threads.value_or(0));
   const auto warn = [](const std::string& warning) { std::cerr << "curvetrace: warning: " << warning << "\n"; };
   const bool reuse = geometryIsStatic(desc);
   std::unique_ptr<TraceableScene> scene;

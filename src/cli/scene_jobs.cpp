@@ -71,9 +71,7 @@ void runConcurrently(std::size_t count, int concurrent,
 RenderedScene renderSceneDesc(const SceneDesc& desc, int threads, const std::string& label,
                               const std::atomic<bool>* cancel) {
   static std::mutex warnMutex;
-  GeometryOptions geo;
-  geo.imageHeight = desc.film.height;
-  geo.threads = threads;
+  const GeometryOptions geo = geometryOptionsFor(desc, threads);
   const auto scene = TraceableScene::build(desc, geo, [&label](const std::string& warning) {
     const std::lock_guard<std::mutex> lock(warnMutex);
     std::cerr << "curvetrace: warning: " << label << ": " << warning << "\n";

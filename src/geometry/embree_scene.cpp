@@ -100,6 +100,17 @@ std::string detectIsa(RTCDevice device) {
 
 }  // namespace
 
+GeometryOptions geometryOptionsFor(const SceneDesc& desc, int threads) {
+  GeometryOptions o;
+  o.imageHeight = desc.film.height;
+  o.threads = threads;
+  o.split.enabled = desc.geometry.split;
+  o.split.lengthRatio = desc.geometry.splitLengthRatio;
+  o.split.maxTurnDegrees = desc.geometry.splitMaxTurnDegrees;
+  o.split.maxPieces = desc.geometry.splitMaxPieces;
+  return o;
+}
+
 std::unique_ptr<TraceableScene> TraceableScene::build(const SceneDesc& desc, const GeometryOptions& options,
                                                       const std::function<void(const std::string&)>& warn) {
   return std::make_unique<EmbreeTraceableScene>(desc, options, warn);

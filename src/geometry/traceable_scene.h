@@ -20,6 +20,9 @@ struct GeometryOptions {
   CurveSplit split;       ///< long cubic segments are drawn as shorter exact pieces (curve_split.h)
 };
 
+/// The options a scene asks for (its `geometry` settings, film height), on `threads` threads.
+GeometryOptions geometryOptionsFor(const SceneDesc& desc, int threads);
+
 struct BuildStats {
   double seconds = 0.0;     ///< conversion + BVH build
   double lowerSeconds = 0.0;  ///< conversion: lowering, checks, splitting, Embree geometries

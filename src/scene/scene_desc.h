@@ -66,6 +66,16 @@ struct IntegratorDesc {
   double aoDistance = 1.0;  ///< world units; occlusion rays longer than this miss
 };
 
+/// How curves are handed to the ray-tracing backend (`"geometry"` in a scene file). Long cubic
+/// segments are drawn as shorter exact pieces (geometry/curve_split.h): the image does not
+/// change, tracing gets faster and the build slower (docs/performance.md).
+struct GeometryDesc {
+  bool split = true;
+  double splitLengthRatio = 16.0;   ///< target piece length, in units of the segment's largest radius
+  double splitMaxTurnDegrees = 30.0;
+  int splitMaxPieces = 16;          ///< per segment
+};
+
 struct LightDesc {
   enum class Type { Distant, Point, Sphere, Quad, Sky, Environment } type = Type::Distant;
   Vec3 direction{0.0, 1.0, 0.0};  ///< distant: from the scene towards the light
@@ -165,6 +175,7 @@ struct SceneDesc {
   CameraDesc camera;
   FilmDesc film;
   IntegratorDesc integrator;
+  GeometryDesc geometry;
   Vec3 background{0.0};
   std::vector<LightDesc> lights;
   std::vector<MaterialDesc> materials;  ///< never empty after parsing (a default diffuse)

@@ -220,6 +220,17 @@ IntegratorDesc parseIntegrator(const Node& n) {
   return d;
 }
 
+GeometryDesc parseGeometry(const Node& n) {
+  const ObjectReader r(n, {"split", "split_length_ratio", "split_max_turn", "split_max_pieces"},
+                       "the geometry settings");
+  GeometryDesc g;
+  g.split = r.boolean("split", g.split);
+  g.splitLengthRatio = r.number("split_length_ratio", g.splitLengthRatio, 0.5, 1e6);
+  g.splitMaxTurnDegrees = r.number("split_max_turn", g.splitMaxTurnDegrees, 1.0, 180.0);
+  g.splitMaxPieces = static_cast<int>(r.integer("split_max_pieces", g.splitMaxPieces, 1, 64));
+  return g;
+}
+
 const std::vector<std::string> kLightTypes = {"distant", "point", "sphere",
                                               "quad",    "sky",   "environment"};
 const std::vector<std::vector<std::string>> kLightKeys = {
@@ -466,8 +477,8 @@ SceneDesc parseDocument(const json::Document& doc) {
     root.fail("expected a scene object (or an array of curves), got " + root.describe());
   const ObjectReader r(
       root,
-      {"camera", "film", "integrator", "background", "lights", "materials", "curves", "objects",
-       "animation"},
+      {"camera", "film", "integrator", "geometry", "background", "lights", "materials", "curves",
+       "objects", "animation"},
       "the scene");
   scene.materials = parseMaterials(r.get("materials"));
   for (const MaterialDesc& m : scene.materials) ctx.materialNames.push_back(m.name);
@@ -475,6 +486,7 @@ SceneDesc parseDocument(const json::Document& doc) {
   if (auto a = r.get("animation")) scene.animation = parseAnimation(*a);
   if (auto f = r.get("film")) scene.film = parseFilm(*f);
   if (auto i = r.get("integrator")) scene.integrator = parseIntegrator(*i);
+  if (auto g = r.get("geometry")) scene.geometry = parseGeometry(*g);
   if (auto b = r.get("background")) {
     if (b->isObject()) {
       // A sky or environment written as the background is shorthand for that light.

@@ -131,5 +131,32 @@ TEST(CurveSplit, SplitTubeIsHitWhereTheWholeOneIs) {
   EXPECT_LE(differ, 1) << "of " << hits << " hits";
 }
 
+TEST(CurveSplit, SceneGeometrySettingsReachTheBuild) {
+  // The scene's defaults are the splitter's.
+  const GeometryOptions defaults = geometryOptionsFor(SceneDesc{}, 0);
+  EXPECT_EQ(defaults.split.enabled, CurveSplit{}.enabled);
+  EXPECT_EQ(defaults.split.lengthRatio, CurveSplit{}.lengthRatio);
+  EXPECT_EQ(defaults.split.maxTurnDegrees, CurveSplit{}.maxTurnDegrees);
+  EXPECT_EQ(defaults.split.maxPieces, CurveSplit{}.maxPieces);
+  // A straight segment of length 2 and radius 0.013: ceil(2 / (K 0.013)) pieces.
+  auto sceneWithRatio = [](bool split, double ratio) {
+    std::vector<CurveDesc> curves;
+    curves.push_back(curveDesc(test::straightBezier(), 0.013));
+    SceneDesc desc = test::sceneWith(std::move(curves));
+    desc.geometry.split = split;
+    desc.geometry.splitLengthRatio = ratio;
+    desc.geometry.splitMaxPieces = 64;
+    return desc;
+  };
+  for (double ratio : {4.0, 7.0, 30.0}) {  // 38.5, 22.0 and 5.1 pieces: no count on an integer boundary
+    const SceneDesc desc = sceneWithRatio(true, ratio);
+    const auto built = test::build(desc, geometryOptionsFor(desc, 1));
+    EXPECT_EQ(built.scene->stats().tracedSegments, static_cast<std::size_t>(std::ceil(2.0 / (ratio * 0.013))))
+        << "ratio " << ratio;
+  }
+  const SceneDesc off = sceneWithRatio(false, 4.0);
+  EXPECT_EQ(test::build(off, geometryOptionsFor(off, 1)).scene->stats().tracedSegments, 1u);
+}
+
 }  // namespace
 }  // namespace ct

@@ -19,6 +19,10 @@ TEST(SceneParser, EmptySceneHasTheDocumentedDefaults) {
   EXPECT_EQ(s.film.tonemap, ct::Tonemap::Filmic);
   EXPECT_DOUBLE_EQ(s.film.filterRadius, 1.5);
   EXPECT_EQ(s.integrator.type, ct::IntegratorDesc::Type::Path);
+  EXPECT_TRUE(s.geometry.split);
+  EXPECT_DOUBLE_EQ(s.geometry.splitLengthRatio, 16.0);
+  EXPECT_DOUBLE_EQ(s.geometry.splitMaxTurnDegrees, 30.0);
+  EXPECT_EQ(s.geometry.splitMaxPieces, 16);
   EXPECT_EQ(s.background, Vec3(0));
   ASSERT_EQ(s.materials.size(), 1u);
   EXPECT_EQ(s.materials[0].name, "default");
@@ -64,6 +68,26 @@ TEST(SceneParser, CameraFilmIntegrator) {
   EXPECT_EQ(s.integrator.maxDepth, 3);
   EXPECT_DOUBLE_EQ(s.integrator.aoDistance, 2);
   EXPECT_EQ(s.background, Vec3(0.1, 0.2, 0.3));
+}
+
+TEST(SceneParser, GeometrySettings) {
+  const ct::SceneDesc s = ct::parseScene(
+      R"({"geometry": {"split": false, "split_length_ratio": 4, "split_max_turn": 15, "split_max_pieces": 32}})",
+      "g.json");
+  EXPECT_FALSE(s.geometry.split);
+  EXPECT_DOUBLE_EQ(s.geometry.splitLengthRatio, 4.0);
+  EXPECT_DOUBLE_EQ(s.geometry.splitMaxTurnDegrees, 15.0);
+  EXPECT_EQ(s.geometry.splitMaxPieces, 32);
+  for (const char* bad : {R"({"geometry": {"split_max_pieces": 0}})", R"({"geometry": {"split_length_ratio": 0}})",
+                          R"({"geometry": {"split_max_turn": 200}})", R"({"geometry": {"split": 1}})",
+                          R"({"geometry": {"splitt": true}})"}) {
+    try {
+      ct::parseScene(bad, "g.json");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const ct::SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("/geometry"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(SceneParser, GreyBackgroundAndSkyBackground) {
