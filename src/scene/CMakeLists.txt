@@ -24,4 +24,4 @@ add_library(ct_scene STATIC
   suggest.cpp
 )
 target_include_directories(ct_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(ct_scene PUBLIC ct_curves PRIVATE nlohmann_json::nlohmann_json ct_warnings)
+target_link_libraries(ct_scene PUBLIC ct_curves PRIVATE nlohmann_json::nlohmann_json TBB::tbb ct_warnings)

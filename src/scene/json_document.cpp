@@ -214,6 +214,12 @@ class LocatingSax {
           m_doc.locFromOffset("", static_cast<std::uint32_t>(readPos() - 1)),
           "arrays and objects nested more than " + std::to_string(kMaxNesting) + " levels deep");
     auto [slot, loc] = insert(std::move(empty), readPos() - 1);
+    // Most containers of a scene are points and small objects: room for four members
+    // saves two reallocations of both vectors each (10^6 points: a tenth of the parse).
+    constexpr std::size_t kSmall = 4;
+    if (slot->is_array()) slot->get_ptr<Json::array_t*>()->reserve(kSmall);
+    if (slot->is_object()) slot->get_ptr<Json::object_t*>()->reserve(kSmall);
+    loc->children.reserve(kSmall);
     m_stack.push_back(Frame{slot, loc, {}, Document::LocNode::kUnknown});
     return true;
   }

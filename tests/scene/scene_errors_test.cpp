@@ -349,3 +349,28 @@ TEST(SceneErrors, RootMustBeObjectOrArray) {
   EXPECT_EQ(std::string(e.what()),
             "scene.json:1:1: expected a scene object (or an array of curves), got the number 42");
 }
+
+TEST(SceneErrors, ManyCurvesReportTheFirstProblemInFileOrder) {
+  // Curves are parsed in parallel; the error must still be the one a sequential
+  // parse meets first, whichever curve a thread happens to finish first.
+  auto scene = [](int badPoints, int duplicate, int badRadius) {
+    std::string s = "{\"curves\": [\n";
+    for (int i = 0; i < 400; ++i) {
+      const std::string name = i == duplicate ? "c20" : "c" + std::to_string(i);
+      const std::string points = i == badPoints ? "[[0, 0]]" : "[[0, 0], [1, 1], [2, 0], [3, 1]]";
+      const std::string radius = i == badRadius ? "-1" : "0.01";
+      s += "  {\"type\": \"bezier\", \"name\": \"" + name + "\", \"points\": " + points + ", \"radius\": " + radius + "}";
+      s += i + 1 < 400 ? ",\n" : "\n";
+    }
+    return s + "]}";
+  };
+  EXPECT_NE(std::string(ct::test::parseError(scene(150, -1, 250)).what()).find("/curves/150/points"), std::string::npos);
+  EXPECT_NE(std::string(ct::test::parseError(scene(390, -1, 120)).what()).find("/curves/120/radius"), std::string::npos);
+  const std::string dup = ct::test::parseError(scene(300, 100, -1)).what();
+  EXPECT_NE(dup.find("/curves/100/name"), std::string::npos) << dup;
+  EXPECT_NE(dup.find("duplicate curve name `c20`"), std::string::npos) << dup;
+  // And a good file gives every curve in order.
+  const ct::SceneDesc ok = ct::parseScene(scene(-1, -1, -1), "ok.json");
+  ASSERT_EQ(ok.curves.size(), 400u);
+  for (std::size_t i = 0; i < ok.curves.size(); ++i) EXPECT_EQ(ok.curves[i].name, "c" + std::to_string(i));
+}
