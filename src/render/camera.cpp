@@ -68,6 +68,10 @@ Ray Camera::generateRay(glm::dvec2 raster, glm::vec2 lensSample) const {
   return ray;
 }
 
+void Camera::generateRays(const glm::dvec2* raster, const glm::vec2* lensSample, Ray* out, std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) out[i] = generateRay(raster[i], lensSample[i]);
+}
+
 std::optional<glm::dvec2> Camera::project(const Vec3& world) const {
   const Vec3 d = world - m_eye;
   const double z = glm::dot(d, m_forward);

@@ -25,6 +25,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <cstddef>
 #include <optional>
 
 namespace ct {
@@ -38,6 +39,9 @@ class Camera {
   /// Primary ray through raster point `raster`; lensSample in [0,1)^2 picks the
   /// point on the lens (ignored for pinhole and orthographic cameras). Direction is unit length.
   Ray generateRay(glm::dvec2 raster, glm::vec2 lensSample = {0.5f, 0.5f}) const;
+  /// out[i] = generateRay(raster[i], lensSample[i]) for i < n, bit-identical. One loop over many
+  /// rays lets the compiler pair the double divisions and square roots of neighbouring rays.
+  void generateRays(const glm::dvec2* raster, const glm::vec2* lensSample, Ray* out, std::size_t n) const;
 
   /// Raster coordinates of a world point (see conventions above), or nullopt when
   /// the point is not in front of the camera. Not clipped to the image.

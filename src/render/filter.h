@@ -8,6 +8,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <cstdint>
 #include <vector>
 
 namespace ct {
@@ -37,7 +38,7 @@ class PixelFilter2D {
   PixelFilter m_type;
   float m_radius;
   std::vector<float> m_cdf;  ///< cumulative integral of the tabulated 1D filter, 0 .. 1
-  std::vector<int> m_guide;  ///< m_guide[j]: the bin holding the level j / (size - 1)
+  std::vector<std::uint16_t> m_guide;  ///< m_guide[j]: the bin holding the level j / (size - 1)
 };
 
 }  // namespace ct

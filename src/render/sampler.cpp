@@ -102,9 +102,12 @@ std::uint32_t sobolDim1(std::uint32_t index) {
 
 float toUnitFloat(std::uint32_t v) { return static_cast<float>(v >> 8) * 0x1.0p-24f; }
 
+PixelSampler::PixelKey PixelSampler::pixelKey(std::uint64_t seed, int x, int y) {
+  return {hashValues(seed, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), 0x5a3f)};
+}
+
 PixelSampler::PixelSampler(std::uint64_t seed, int x, int y, int sampleIndex)
-    : m_pixelKey(hashValues(seed, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), 0x5a3f)),
-      m_index(static_cast<std::uint32_t>(sampleIndex)) {}
+    : PixelSampler(pixelKey(seed, x, y), sampleIndex) {}
 
 glm::vec2 PixelSampler::next2D() {
   // One avalanche per dimension pair is enough: the pixel key is already well mixed.

@@ -43,6 +43,15 @@ class PixelSampler {
  public:
   PixelSampler(std::uint64_t seed, int x, int y, int sampleIndex);
 
+  /// The part of the stream's key shared by every sample of pixel (x, y): a hash worth
+  /// computing once per pixel rather than once per sample.
+  struct PixelKey {
+    std::uint64_t value;
+  };
+  static PixelKey pixelKey(std::uint64_t seed, int x, int y);
+  /// The same stream as PixelSampler(seed, x, y, sampleIndex) for key = pixelKey(seed, x, y).
+  PixelSampler(PixelKey key, int sampleIndex) : m_pixelKey(key.value), m_index(static_cast<std::uint32_t>(sampleIndex)) {}
+
   /// Next dimension, in [0, 1).
   float next1D();
   /// Next two dimensions, stratified together, in [0, 1)^2.

@@ -4,6 +4,7 @@ ct_add_gtest(render_tests
     bsdf_test.cpp
     camera_test.cpp
     colormap_test.cpp
+    film_test.cpp
     filter_test.cpp
     frames_cli_test.cpp
     hair_bsdf_test.cpp

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <vector>
 
 namespace ct {
 namespace {
@@ -104,6 +106,37 @@ TEST(Camera, ThinLensRaysMeetAtTheFocusPlane) {
     const double t = (focus.z - r.origin.z) / r.direction.z;
     const Vec3 at = Vec3(r.origin) + Vec3(r.direction) * t;
     EXPECT_NEAR(glm::length(at - focus), 0.0, 1e-5);
+  }
+}
+
+TEST(Camera, BatchedRaysAreBitIdenticalToSingleOnes) {
+  // generateRays serves the renderer's sample batches; the image must not depend on it.
+  CameraDesc lens;
+  lens.eye = {0.3, 1.0, 5.0};
+  lens.lookAt = {0.0, 0.2, 0.0};
+  lens.fov = 35.0;
+  lens.aperture = 0.1;
+  CameraDesc pinhole = lens;
+  pinhole.aperture = 0.0;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> rx(0.0, 96.0), ry(0.0, 54.0);
+  std::uniform_real_distribution<float> ul(0.0f, 1.0f);
+  std::vector<glm::dvec2> raster(37);  // not a multiple of any vector width
+  std::vector<glm::vec2> lensSample(raster.size());
+  for (std::size_t i = 0; i < raster.size(); ++i) {
+    raster[i] = {rx(rng), ry(rng)};
+    lensSample[i] = {ul(rng), ul(rng)};
+  }
+  for (const CameraDesc& d : {lens, pinhole, orthoDesc()}) {
+    const Camera cam(d, 96, 54);
+    std::vector<Ray> batch(raster.size());
+    cam.generateRays(raster.data(), lensSample.data(), batch.data(), raster.size());
+    int differing = 0;
+    for (std::size_t i = 0; i < raster.size(); ++i) {
+      const Ray one = cam.generateRay(raster[i], lensSample[i]);
+      differing += std::memcmp(&one, &batch[i], sizeof one) != 0;
+    }
+    EXPECT_EQ(differing, 0) << "camera type " << static_cast<int>(d.type) << " aperture " << d.aperture;
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -61,6 +62,59 @@ TEST(Filter, ImportanceSamplingReproducesFilteredMoments) {
     }
     EXPECT_NEAR(s1 / sw, expectX2, 0.01 * expectX2);  // the exact filter's moments
     EXPECT_NEAR(s2 / sw, expectCos, 0.01);
+  }
+}
+
+TEST(Filter, TableLookupInvertsTheTabulatedCdfExactly) {
+  // The tabulated filter written out independently (2048 bins, midpoint values, cdf
+  // accumulated in double and stored as float), inverted by a binary search over the
+  // whole cdf: the sampler's guided lookup must give bit-identical offsets.
+  constexpr int bins = 2048;
+  for (PixelFilter type : {PixelFilter::Gaussian, PixelFilter::BlackmanHarris}) {
+    for (double radius : {0.7, 1.5, 2.5}) {
+      const PixelFilter2D f(type, radius);
+      const float r = static_cast<float>(radius);
+      std::vector<double> w(bins);
+      double sum = 0.0;
+      for (int i = 0; i < bins; ++i) {
+        w[i] = f.evaluate1D(((static_cast<float>(i) + 0.5f) / bins * 2.0f - 1.0f) * r);
+        sum += w[i];
+      }
+      std::vector<float> cdf(bins + 1, 0.0f);
+      double run = 0.0;
+      for (int i = 0; i < bins; ++i) {
+        run += w[i];
+        cdf[i + 1] = static_cast<float>(run / sum);
+      }
+      cdf[bins] = 1.0f;
+      const auto expected = [&](float u) {
+        const int i = std::min(static_cast<int>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin()) - 1,
+                               bins - 1);
+        const float width = cdf[i + 1] - cdf[i];
+        const float frac = width > 0.0f ? std::clamp((u - cdf[i]) / width, 0.0f, 1.0f) : 0.5f;
+        return ((static_cast<float>(i) + frac) / bins * 2.0f - 1.0f) * r;
+      };
+      // Random levels, plus every bin boundary and its float neighbours (where an
+      // off-by-one bin would show).
+      std::vector<float> us;
+      std::mt19937 rng(5);
+      std::uniform_real_distribution<float> uni(0.0f, 1.0f);
+      for (int k = 0; k < 20000; ++k) us.push_back(uni(rng));
+      for (int i = 0; i < bins; ++i) {
+        us.push_back(cdf[i]);
+        us.push_back(std::nextafter(cdf[i], 0.0f));
+        us.push_back(std::nextafter(cdf[i], 1.0f));
+      }
+      for (int j = 0; j < 4096; ++j) us.push_back(static_cast<float>(j) / 4096.0f);  // guide levels
+      us.push_back(std::nextafter(1.0f, 0.0f));
+      int mismatches = 0;
+      for (float u : us) {
+        float weight = 0.0f;
+        const glm::vec2 o = f.sample({u, 1.0f - u}, weight);
+        if (o.x != expected(u) || o.y != expected(1.0f - u)) ++mismatches;
+      }
+      EXPECT_EQ(mismatches, 0) << "filter " << static_cast<int>(type) << " radius " << radius;
+    }
   }
 }
 

@@ -300,6 +300,36 @@ TEST(RenderImage, OneAndTwoThreadsAndAnyTilingAreBitIdentical) {
   EXPECT_EQ(a.stats.rays, b.stats.rays);
 }
 
+TEST(RenderImage, SampleBatchesAcrossPixelsChangeNothing) {
+  // The renderer generates camera samples in batches that span pixels (and, above the
+  // batch size, split one pixel's samples). A tile one pixel wide renders each pixel on its
+  // own; wider tiles, a Gaussian filter and spp not dividing the batch must give the same bits.
+  SceneDesc s = pathScene();
+  s.film.width = 24;
+  s.film.height = 10;
+  s.film.filter = PixelFilter::Gaussian;
+  s.film.filterRadius = 1.5;
+  s.film.aovs = {Aov::Depth, Aov::CurveId, Aov::CurveParam};
+  const auto traceable = test::build(s);
+  for (int spp : {5, 70}) {
+    s.film.spp = spp;
+    RenderOptions single, wide;
+    single.threads = wide.threads = 1;
+    single.tileSize = 1;
+    wide.tileSize = 24;
+    const RenderResult a = renderScene(s, *traceable, single);
+    const RenderResult b = renderScene(s, *traceable, wide);
+    int differing = 0;
+    for (int y = 0; y < s.film.height; ++y) {
+      for (int x = 0; x < s.film.width; ++x) {
+        differing += std::memcmp(&a.film.at(x, y), &b.film.at(x, y), sizeof(PixelValue)) != 0;
+      }
+    }
+    EXPECT_EQ(differing, 0) << "spp " << spp;
+    EXPECT_EQ(a.stats.rays, b.stats.rays);
+  }
+}
+
 TEST(RenderImage, TransparentFilmHasZeroAlphaOnBackground) {
   SceneDesc s = orthoScene(30, 40, 4.0, 4);
   s.film.transparent = true;
