@@ -31,6 +31,13 @@ double processCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+double workCpuSeconds(int threads) {
+  if (threads != 1) return processCpuSeconds();
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -233,7 +240,7 @@ RawTrace RawScene::trace(const CameraRays& r, int packet, int threads) const {
   std::uint8_t* hit = out.hit.data();
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   arena.initialize();
-  const double cpu0 = processCpuSeconds();
+  const double cpu0 = workCpuSeconds(threads);
   const auto t0 = std::chrono::steady_clock::now();
   arena.execute([&] {
     // 16-ray groups: one 4x4 pixel block at one sample index.
@@ -285,7 +292,7 @@ RawTrace RawScene::trace(const CameraRays& r, int packet, int threads) const {
     });
   });
   out.seconds = secondsSince(t0);
-  out.cpuSeconds = processCpuSeconds() - cpu0;
+  out.cpuSeconds = workCpuSeconds(threads) - cpu0;
   for (std::uint8_t h : out.hit) out.hits += h;
   return out;
 }

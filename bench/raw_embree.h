@@ -29,6 +29,11 @@ CameraRays makeCameraRays(const SceneDesc& desc);
 
 /// CPU time of the whole process so far (CLOCK_PROCESS_CPUTIME_ID), seconds.
 double processCpuSeconds();
+/// The CPU seconds that count for work on `threads` threads: the calling thread's own
+/// (CLOCK_THREAD_CPUTIME_ID) for 1, since a one-slot TBB arena runs everything on the
+/// caller and idle workers left from earlier parallel phases must not be billed to it;
+/// the whole process's otherwise.
+double workCpuSeconds(int threads);
 
 /// How the curves are handed to Embree.
 struct RawVariant {

@@ -201,9 +201,9 @@ Throughput primaryThroughput(SceneDesc& desc, const TraceableScene& scene, int t
   ro.threads = threads;
   Throughput t;
   for (int r = 0; r < repeats; ++r) {
-    const double cpu0 = processCpuSeconds();
+    const double cpu0 = workCpuSeconds(threads);
     RenderResult res = renderScene(desc, scene, ro);
-    t.keepBest(static_cast<double>(res.stats.rays), res.stats.seconds, processCpuSeconds() - cpu0);
+    t.keepBest(static_cast<double>(res.stats.rays), res.stats.seconds, workCpuSeconds(threads) - cpu0);
     if (film && r == 0) *film = std::move(res.film);
   }
   return t;
