@@ -33,6 +33,37 @@ PiecewiseBezierCurve::PiecewiseBezierCurve(std::string kind, std::vector<BezierP
     CT_CHECK(nf.segmentParams.front() == m_pieces.front().t0);
     CT_CHECK(nf.segmentParams.back() == m_pieces.back().t1);
   }
+  // Drop the copies that controlPoints() and nativeForm() can rebuild exactly.
+  if (m_native && m_native->tangents.empty() && m_native->points == m_controlPoints) {
+    m_nativeOnControls = true;
+    m_native->points = std::vector<Vec3>();  // a temporary, so the storage goes too
+  }
+  if (!m_controlPoints.empty() && m_controlPoints == controlsFromPieces(m_pieces)) {
+    m_controlsArePieces = true;
+    m_controlPoints = std::vector<Vec3>();
+  }
+}
+
+std::vector<Vec3> PiecewiseBezierCurve::controlsFromPieces(const std::vector<BezierPiece>& pieces) {
+  std::vector<Vec3> out;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const std::vector<Vec3>& pts = pieces[k].points;
+    // Pieces that do not share their joint points are not a chain: no such control list.
+    if (k > 0 && (out.empty() || pts.front() != out.back())) return {};
+    out.insert(out.end(), pts.begin() + (k > 0 ? 1 : 0), pts.end());
+  }
+  return out;
+}
+
+std::vector<Vec3> PiecewiseBezierCurve::controlPoints() const {
+  return m_controlsArePieces ? controlsFromPieces(m_pieces) : m_controlPoints;
+}
+
+std::optional<NativeForm> PiecewiseBezierCurve::nativeForm() const {
+  if (!m_native || !m_nativeOnControls) return m_native;
+  NativeForm nf = *m_native;
+  nf.points = controlPoints();
+  return nf;
 }
 
 std::size_t PiecewiseBezierCurve::pieceAt(double t, Side side) const {
@@ -79,9 +110,9 @@ std::unique_ptr<Curve> PiecewiseBezierCurve::transformed(const Affine& a) const 
   std::vector<BezierPiece> pieces = m_pieces;
   for (BezierPiece& piece : pieces)
     for (Vec3& p : piece.points) p = a.applyPoint(p);
-  std::vector<Vec3> controls = m_controlPoints;
+  std::vector<Vec3> controls = controlPoints();
   for (Vec3& p : controls) p = a.applyPoint(p);
-  std::optional<NativeForm> native = m_native;
+  std::optional<NativeForm> native = nativeForm();
   if (native) {
     for (Vec3& p : native->points) p = a.applyPoint(p);
     for (Vec3& v : native->tangents) v = a.applyVector(v);

@@ -29,18 +29,26 @@ class PiecewiseBezierCurve final : public Curve {
   CurveDerivs evaluate(double t, Side side = Side::Right) const override;
   std::vector<double> joints() const override;
   std::vector<BezierPiece> bezierPieces() const override { return m_pieces; }
-  std::optional<NativeForm> nativeForm() const override { return m_native; }
-  std::vector<Vec3> controlPoints() const override { return m_controlPoints; }
+  std::optional<NativeForm> nativeForm() const override;
+  std::vector<Vec3> controlPoints() const override;
   std::vector<double> controlParams() const override { return m_controlParams; }
   std::unique_ptr<Curve> transformed(const Affine& a) const override;
   std::unique_ptr<Curve> clone() const override;
 
  private:
+  /// The pieces' points in order with each joint once, or empty when pieces do not share joints.
+  static std::vector<Vec3> controlsFromPieces(const std::vector<BezierPiece>& pieces);
+
   std::string m_kind;
   std::vector<BezierPiece> m_pieces;
-  std::vector<Vec3> m_controlPoints;
+  // What the user gave is often already held once: a Bezier's control points are its
+  // pieces' points, a Catmull-Rom's native points are its control points. Such copies are
+  // not kept but rebuilt on request (10^5 hair strands: about 40 % of the curves' memory).
+  std::vector<Vec3> m_controlPoints;  ///< empty when m_controlsArePieces
   std::vector<double> m_controlParams;
-  std::optional<NativeForm> m_native;
+  std::optional<NativeForm> m_native;  ///< points empty when m_nativeOnControls
+  bool m_controlsArePieces = false;    ///< control points = the pieces' points, joints once
+  bool m_nativeOnControls = false;     ///< native points = the control points
 };
 
 /// A Bezier curve of degree points.size() - 1 over [0, 1] (degree == 0 means

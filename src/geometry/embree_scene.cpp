@@ -145,9 +145,10 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   }
   commitGeometries();
   commitMovingGeometries();
-  // The geometries hold everything hits need from here on.
-  m_curves = {};
-  m_drawn = {};
+  // The geometries hold everything hits need from here on (move-assigned temporaries: the
+  // storage goes too, which `= {}` would keep).
+  m_curves = std::vector<CurveBuffers>();
+  m_drawn = std::vector<CurveBuffers>();
   const auto bvhStart = std::chrono::steady_clock::now();
   m_stats.lowerSeconds = std::chrono::duration<double>(bvhStart - start).count();
   rtcCommitScene(m_scene.get());

@@ -1,6 +1,7 @@
 #include "curve_test_support.h"
 #include "curves/bezier.h"
 
+#include "curves/catmull_rom.h"
 #include "curves/check.h"
 #include "curves/piecewise_bezier_curve.h"
 
@@ -300,6 +301,47 @@ TEST(PiecewiseBezier, CloneIsIndependentCopy) {
   for (int s = 0; s <= 10; ++s) EXPECT_EQ(c->position(s / 10.0), d->position(s / 10.0));
   EXPECT_EQ(c->controlPoints(), d->controlPoints());
   EXPECT_EQ(d->kind(), "bezier");
+}
+
+TEST(PiecewiseBezier, SharedCopiesAreRebuiltExactly) {
+  // The curve keeps each user point once; what controlPoints() and nativeForm() return
+  // must still be the input, bit for bit, also after a transform.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 25; ++i) pts.emplace_back(u(rng), u(rng), u(rng));
+  const auto c = makeBezier(pts, 3);
+  EXPECT_EQ(c->controlPoints(), pts);
+  const std::optional<NativeForm> nf = c->nativeForm();
+  ASSERT_TRUE(nf.has_value());
+  EXPECT_EQ(nf->points, pts);
+  ASSERT_EQ(nf->segmentParams.size(), 9u);
+  for (int k = 0; k <= 8; ++k) EXPECT_EQ(nf->segmentParams[static_cast<std::size_t>(k)], k / 8.0);
+  const Affine a{glm::dmat3(2.0, 0.5, 0.0, -0.5, 1.0, 0.25, 0.0, 0.0, 3.0), Vec3(1.0, -2.0, 0.5)};
+  const auto t = c->transformed(a);
+  std::vector<Vec3> moved;
+  for (const Vec3& p : pts) moved.push_back(a.applyPoint(p));
+  EXPECT_EQ(t->controlPoints(), moved);
+  EXPECT_EQ(t->nativeForm()->points, moved);
+  EXPECT_EQ(c->clone()->controlPoints(), pts);
+
+  // Catmull-Rom: control points as given, native points = them plus a phantom at each end.
+  const std::vector<Vec3> six(pts.begin(), pts.begin() + 6);
+  const auto cr = makeCatmullRom(six, 0.0);
+  EXPECT_EQ(cr->controlPoints(), six);
+  const std::vector<Vec3> crNative = cr->nativeForm()->points;
+  ASSERT_EQ(crNative.size(), 8u);
+  EXPECT_EQ(std::vector<Vec3>(crNative.begin() + 1, crNative.end() - 1), six);
+
+  // Pieces that do not meet are no chain: the given control points come back as given.
+  BezierPiece p0{0.0, 0.5, {Vec3(0), Vec3(1, 0, 0)}}, p1{0.5, 1.0, {Vec3(1, 1, 0), Vec3(2, 1, 0)}};
+  const std::vector<Vec3> given{Vec3(0), Vec3(1, 0, 0), Vec3(2, 1, 0)};
+  const PiecewiseBezierCurve gap("test", {p0, p1}, given, {0.0, 0.5, 1.0});
+  EXPECT_EQ(gap.controlPoints(), given);
+  // And control points that merely equal a chain of pieces are still returned exactly.
+  const PiecewiseBezierCurve chain("test", {p0, BezierPiece{0.5, 1.0, {Vec3(1, 0, 0), Vec3(2, 1, 0)}}}, given,
+                                   {0.0, 0.5, 1.0});
+  EXPECT_EQ(chain.controlPoints(), given);
 }
 
 }  // namespace
