@@ -457,10 +457,17 @@ void EmbreeTraceableScene::commitCurveGroups() {
   std::map<std::tuple<CurveBasis, CurveStyle, int>, std::size_t> groupOf;
   // Where each static curve goes: its group and its first vertex and segment there.
   struct Slot {
+    bool used = false;
     std::size_t group = 0, vertex = 0, segment = 0;
   };
+  // How much of each kind a group holds; a basis and style fix which per-vertex and
+  // per-segment arrays a curve has, so all curves of a group have the same ones.
+  struct GroupSize {
+    std::size_t vertices = 0, segments = 0;
+    bool tangents = false, normals = false, flags = false;
+  };
   std::vector<Slot> slots(m_curves.size());
-  std::vector<std::size_t> vertexCount, segmentCount;
+  std::vector<GroupSize> sizes;
   for (std::size_t i = 0; i < m_curves.size(); ++i) {
     const CurveBuffers& b = tracedCurve(i);
     if (b.segmentCount() == 0) continue;
@@ -486,41 +493,36 @@ void EmbreeTraceableScene::commitCurveGroups() {
       g.drawn.style = b.style;
       g.drawn.minRadius = b.minRadius;
       g.tessellationRate = rate;
-      vertexCount.push_back(0);
-      segmentCount.push_back(0);
+      sizes.push_back({0, 0, !b.tangents.empty(), !b.normals.empty(), !b.flags.empty()});
     }
     const std::size_t gi = it->second;
-    slots[i] = {gi, vertexCount[gi], segmentCount[gi]};
-    vertexCount[gi] += b.vertices.size();
-    segmentCount[gi] += b.segmentCount();
+    GroupSize& size = sizes[gi];
+    CT_CHECK(size.tangents == !b.tangents.empty() && size.normals == !b.normals.empty() &&
+             size.flags == !b.flags.empty());
+    slots[i] = {true, gi, size.vertices, size.segments};
+    size.vertices += b.vertices.size();
+    size.segments += b.segmentCount();
     CurveBuffers& d = m_groups[gi].drawn;
     d.minRadius = std::min(d.minRadius, b.minRadius);
     d.maxRadius = std::max(d.maxRadius, b.maxRadius);
-    // A basis and style fix which per-vertex and per-segment arrays a curve has.
-    if (fresh) {
-      d.tangents.resize(b.tangents.empty() ? 0 : 1);
-      d.normals.resize(b.normals.empty() ? 0 : 1);
-      d.flags.resize(b.flags.empty() ? 0 : 1);
-    }
-    CT_CHECK(d.tangents.empty() == b.tangents.empty() && d.normals.empty() == b.normals.empty() &&
-             d.flags.empty() == b.flags.empty());
   }
   for (std::size_t gi = 0; gi < m_groups.size(); ++gi) {
+    const GroupSize& size = sizes[gi];
     CurveGroup& g = m_groups[gi];
     CurveBuffers& d = g.drawn;
-    d.vertices.resize(vertexCount[gi]);
-    if (!d.tangents.empty()) d.tangents.resize(vertexCount[gi]);
-    if (!d.normals.empty()) d.normals.resize(vertexCount[gi]);
-    d.indices.resize(segmentCount[gi]);
-    if (!d.flags.empty()) d.flags.resize(segmentCount[gi]);
-    d.segmentRange.resize(segmentCount[gi]);
-    g.curveOf.resize(segmentCount[gi]);
+    d.vertices.resize(size.vertices);
+    d.tangents.resize(size.tangents ? size.vertices : 0);
+    d.normals.resize(size.normals ? size.vertices : 0);
+    d.indices.resize(size.segments);
+    d.flags.resize(size.flags ? size.segments : 0);
+    d.segmentRange.resize(size.segments);
+    g.curveOf.resize(size.segments);
   }
   // Every curve has its own slots: the copies are independent.
   parallelFor(m_curves.size(), [&](std::size_t i) {
-    const CurveBuffers& b = tracedCurve(i);
-    if (b.segmentCount() == 0 || m_curveInfo[i].moving >= 0) return;
     const Slot& at = slots[i];
+    if (!at.used) return;
+    const CurveBuffers& b = tracedCurve(i);
     CurveGroup& g = m_groups[at.group];
     CurveBuffers& d = g.drawn;
     std::copy(b.vertices.begin(), b.vertices.end(), d.vertices.begin() + static_cast<std::ptrdiff_t>(at.vertex));
