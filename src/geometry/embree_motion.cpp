@@ -270,7 +270,7 @@ void EmbreeTraceableScene::commitMovingGeometries() {
     RTCGeometryType type = RTC_GEOMETRY_TYPE_SPHERE_POINT;
     RTCFormat vertexFormat = RTC_FORMAT_FLOAT4;
     switch (p.kind) {
-      case GeomKind::Curve:  // made with the static curves (embree_scene.cpp)
+      case GeomKind::Curve:  // made by commitCurveGroups (embree_scene.cpp)
       case GeomKind::CurveGroup:
         continue;
       case GeomKind::AuxSpheres:
@@ -354,7 +354,8 @@ void EmbreeTraceableScene::fillMovingHit(const Ray& ray, const RTCRayHit& rh, co
   const Affine a = p.at(ray.time);
   const std::uint32_t prim = rh.hit.primID;
   switch (p.kind) {
-    case GeomKind::CurveGroup:  // groups hold static curves only
+    case GeomKind::CurveGroup:
+      CT_CHECK(false && "curve groups hold static curves only");
       return;
     case GeomKind::Curve: {
       // The one segment hit, with its control points where Embree had them at this time.
