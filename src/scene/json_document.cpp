@@ -127,9 +127,12 @@ class LocatingSax {
   }
 
  private:
+  /// An open container: its value, where its own location node is (Document::kRootLoc
+  /// or an index into m_scratch) and where its children's nodes start in m_scratch.
   struct Frame {
     Json* container;
-    Document::LocNode* loc;
+    std::uint32_t self;
+    std::size_t childBegin;
     std::string key;
     std::uint32_t keyOffset = Document::LocNode::kUnknown;
   };
@@ -175,8 +178,9 @@ class LocatingSax {
     return p;
   }
 
-  /// Inserts value into the innermost container (or as the root); returns the slots.
-  std::pair<Json*, Document::LocNode*> insert(Json value, std::size_t start) {
+  /// Inserts value into the innermost container (or as the root); returns its slot and
+  /// where its location node is (Document::kRootLoc or an index into m_scratch).
+  std::pair<Json*, std::uint32_t> insert(Json value, std::size_t start) {
     if (++m_values > kMaxValues)
       throw SceneError(m_doc.locFromOffset(currentPointer(), static_cast<std::uint32_t>(start)),
                        "the file holds more than " + std::to_string(kMaxValues) +
@@ -185,22 +189,37 @@ class LocatingSax {
     loc.value = static_cast<std::uint32_t>(start);
     if (m_stack.empty()) {
       m_doc.m_root = std::move(value);
-      m_doc.m_rootLoc = std::move(loc);
-      return {&m_doc.m_root, &m_doc.m_rootLoc};
+      m_doc.m_rootLoc = loc;
+      return {&m_doc.m_root, Document::kRootLoc};
     }
     Frame& top = m_stack.back();
     Json* slot;
     if (top.container->is_object()) {
       loc.key = top.keyOffset;
-      slot = &((*top.container)[top.key] = std::move(value));
+      Json::object_t& members = *top.container->get_ptr<Json::object_t*>();
+      makeRoomForOneMore(members);
+      members.emplace_back(top.key, std::move(value));  // key() refused duplicates; the frame keeps the key for messages
+      slot = &members.back().second;
     } else {
       top.container->push_back(std::move(value));
       slot = &top.container->back();
     }
     // Containers only grow at the innermost open level, so the pointers on
     // the stack (to enclosing values) stay valid.
-    top.loc->children.push_back(std::move(loc));
-    return {slot, &top.loc->children.back()};
+    m_scratch.push_back(loc);
+    return {slot, static_cast<std::uint32_t>(m_scratch.size() - 1)};
+  }
+
+  /// An ordered_map's members are pair<const string, json>, which a growing vector
+  /// copies rather than moves: the members before the new one, whole subtrees (all
+  /// the curves, when "curves" is not the last key), would be deep-copied. Growing
+  /// by hand moves the values and copies only the keys.
+  static void makeRoomForOneMore(Json::object_t& members) {
+    if (members.size() < members.capacity()) return;
+    Json::object_t bigger;
+    bigger.reserve(std::max<std::size_t>(4, 2 * members.capacity()));
+    for (auto& [k, v] : members) bigger.emplace_back(k, std::move(v));
+    members.swap(bigger);
   }
 
   bool add(Json value, std::size_t start) {
@@ -213,18 +232,25 @@ class LocatingSax {
       throw SceneError(  // no pointer: it would be hundreds of levels long
           m_doc.locFromOffset("", static_cast<std::uint32_t>(readPos() - 1)),
           "arrays and objects nested more than " + std::to_string(kMaxNesting) + " levels deep");
-    auto [slot, loc] = insert(std::move(empty), readPos() - 1);
-    // Most containers of a scene are points and small objects: room for four members
-    // saves two reallocations of both vectors each (10^6 points: a tenth of the parse).
-    constexpr std::size_t kSmall = 4;
-    if (slot->is_array()) slot->get_ptr<Json::array_t*>()->reserve(kSmall);
-    if (slot->is_object()) slot->get_ptr<Json::object_t*>()->reserve(kSmall);
-    loc->children.reserve(kSmall);
-    m_stack.push_back(Frame{slot, loc, {}, Document::LocNode::kUnknown});
+    auto [slot, self] = insert(std::move(empty), readPos() - 1);
+    // Most containers of a scene are points and small objects: room for a few members
+    // saves reallocations (10^6 points: a tenth of the parse); a curve has five or six keys.
+    constexpr std::size_t kSmallArray = 4, kSmallObject = 6;
+    if (slot->is_array()) slot->get_ptr<Json::array_t*>()->reserve(kSmallArray);
+    if (slot->is_object()) slot->get_ptr<Json::object_t*>()->reserve(kSmallObject);
+    m_stack.push_back(Frame{slot, self, m_scratch.size(), {}, Document::LocNode::kUnknown});
     return true;
   }
 
+  /// The children's nodes move from the scratch stack into the document's pool, side by side.
   bool close() {
+    const Frame& f = m_stack.back();
+    std::vector<Document::LocNode>& pool = m_doc.m_locPool;
+    Document::LocNode& self = f.self == Document::kRootLoc ? m_doc.m_rootLoc : m_scratch[f.self];
+    self.first = static_cast<std::uint32_t>(pool.size());
+    self.count = static_cast<std::uint32_t>(m_scratch.size() - f.childBegin);
+    pool.insert(pool.end(), m_scratch.begin() + static_cast<std::ptrdiff_t>(f.childBegin), m_scratch.end());
+    m_scratch.resize(f.childBegin);
     m_stack.pop_back();
     return true;
   }
@@ -232,6 +258,8 @@ class LocatingSax {
   Document& m_doc;
   const char* const* m_cursor;
   std::vector<Frame> m_stack;
+  /// Location nodes of the open containers' children, innermost last.
+  std::vector<Document::LocNode> m_scratch;
   std::size_t m_values = 0;
 };
 
@@ -323,10 +351,23 @@ const Document::LocNode* Document::findLoc(const std::string& pointer) const {
     } else {
       return nullptr;
     }
-    if (index >= n->children.size()) return nullptr;
-    n = &n->children[index];
+    if (index >= n->count) return nullptr;
+    n = &m_locPool[n->first + index];
   }
   return n;
+}
+
+std::uint32_t Document::growChildren(std::uint32_t at, std::uint32_t count) {
+  const LocNode n = locAt(at);
+  if (count <= n.count) return n.first;
+  // Overrides are rare: the children move to the end of the pool (the old slots stay unused).
+  std::vector<LocNode> children(m_locPool.begin() + n.first, m_locPool.begin() + n.first + n.count);
+  children.resize(count);
+  const auto first = static_cast<std::uint32_t>(m_locPool.size());
+  m_locPool.insert(m_locPool.end(), children.begin(), children.end());
+  locAt(at).first = first;
+  locAt(at).count = count;
+  return first;
 }
 
 SourceLoc Document::valueLoc(const std::string& pointer) const {
@@ -399,7 +440,7 @@ void Document::applyOverride(const SceneOverride& o) {
 
   // Walk the value and its location node side by side, creating what is missing.
   Json* cur = &m_root;
-  LocNode* loc = &m_rootLoc;
+  std::uint32_t loc = kRootLoc;
   std::string curPointer;
   const std::vector<std::string> tokens =
       o.pointer.empty() ? std::vector<std::string>{} : splitPointer(o.pointer);
@@ -408,7 +449,7 @@ void Document::applyOverride(const SceneOverride& o) {
     const bool last = i + 1 == tokens.size();
     if (cur->is_null()) {
       *cur = Json::object();
-      loc->children.clear();
+      locAt(loc).count = 0;
     }
     std::size_t index = SIZE_MAX;
     if (cur->is_object()) {
@@ -439,13 +480,12 @@ void Document::applyOverride(const SceneOverride& o) {
                                   (curPointer.empty() ? "the document" : curPointer) +
                                   ", which is " + typeName(*cur));
     }
-    while (loc->children.size() <= index) loc->children.emplace_back();
-    loc = &loc->children[index];
+    loc = growChildren(loc, static_cast<std::uint32_t>(index + 1)) + static_cast<std::uint32_t>(index);
   }
   *cur = std::move(value);
   // The new value has no place in the file; its key (if it had one) keeps its location.
-  loc->value = LocNode::kUnknown;
-  loc->children.clear();
+  locAt(loc).value = LocNode::kUnknown;
+  locAt(loc).count = 0;
   m_overridden.insert(curPointer);
 }
 

@@ -46,14 +46,17 @@ class Document {
   [[noreturn]] void fail(const std::string& pointer, const std::string& message,
                          bool atKey = false) const;
 
-  /// Where one value (and its key, in an object) starts; children mirror the
-  /// JSON value's elements or members in order. A tree rather than a map keyed
-  /// by pointer strings: no string per value, which matters for 10^5 values.
+  /// Where one value (and its key, in an object) starts; its children mirror the
+  /// JSON value's elements or members in order and sit side by side in m_locPool,
+  /// from `first` on. A tree rather than a map keyed by pointer strings (no string
+  /// per value), and pooled rather than a vector per node: 16 bytes per value, where
+  /// a vector each had made the locations outweigh the 10^5 curves they describe.
   struct LocNode {
     static constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
     std::uint32_t value = kUnknown;
     std::uint32_t key = kUnknown;
-    std::vector<LocNode> children;
+    std::uint32_t first = 0;  ///< index of the first child in m_locPool
+    std::uint32_t count = 0;  ///< number of children
   };
 
  private:
@@ -61,6 +64,11 @@ class Document {
   SourceLoc locFromOffset(const std::string& pointer, std::uint32_t offset) const;
   /// The location node at pointer, or nullptr when the pointer does not resolve.
   const LocNode* findLoc(const std::string& pointer) const;
+  /// Gives node `at` (m_rootLoc for kRootLoc, else m_locPool[at]) room for `count`
+  /// children, keeping those it has, and returns the index of its first child.
+  std::uint32_t growChildren(std::uint32_t at, std::uint32_t count);
+  LocNode& locAt(std::uint32_t at) { return at == kRootLoc ? m_rootLoc : m_locPool[at]; }
+  static constexpr std::uint32_t kRootLoc = LocNode::kUnknown;
 
   std::string m_file;
   std::string m_text;
@@ -72,6 +80,7 @@ class Document {
   std::vector<std::uint32_t> m_continuationBefore;  ///< continuation bytes before each kColumnBlock-byte block
   Json m_root;
   LocNode m_rootLoc;
+  std::vector<LocNode> m_locPool;
   std::unordered_set<std::string> m_overridden;
 };
 

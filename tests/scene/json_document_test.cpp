@@ -115,3 +115,49 @@ TEST(JsonDocument, ColumnsCountCharactersOnLongLinesWithUtf8) {
     EXPECT_EQ(loc.column, characters + 1) << i;
   }
 }
+
+TEST(JsonDocument, WideObjectsKeepMembersValuesAndLocations) {
+  // Objects wider than the room reserved for small ones (a curve has five or six keys)
+  // grow by hand, moving the members: every member, nested subtrees included, must keep
+  // its value, its order and its location, at every width up to 40.
+  for (int width : {1, 5, 6, 7, 13, 40}) {
+    std::string text = "{";
+    for (int i = 0; i < width; ++i)
+      text += std::string(i ? ",\n " : "") + "\"m" + std::to_string(i) + "\": {\"p\": [[" +
+              std::to_string(1000 + i) + ", 1, 2]], \"s\": \"x" + std::to_string(i) + "\"}";
+    text += "}";
+    const ct::json::Document doc(text, "doc.json");
+    ASSERT_EQ(doc.root().size(), static_cast<std::size_t>(width));
+    int expected = 0;
+    for (const auto& [k, v] : doc.root().items()) {
+      const std::string m = "m" + std::to_string(expected);
+      EXPECT_EQ(k, m);
+      EXPECT_EQ(v["p"][0][0].get<int>(), 1000 + expected);
+      EXPECT_EQ(v["s"].get<std::string>(), "x" + std::to_string(expected));
+      expectAt(doc, text, "/" + m + "/p/0/0", std::to_string(1000 + expected) + ",");
+      expectAt(doc, text, "/" + m + "/s", "\"x" + std::to_string(expected) + "\"");
+      const ct::SourceLoc key = doc.keyLoc("/" + m);
+      EXPECT_EQ(key.column, lineColOf(text, "\"" + m + "\"").second) << m;
+      ++expected;
+    }
+  }
+}
+
+TEST(JsonDocument, OverridesAddLocationNodesWithoutDisturbingTheOthers) {
+  const std::string text = "{\"a\": [10, 20], \"b\": {\"c\": 1}}";
+  ct::json::Document doc(text, "doc.json");
+  doc.applyOverride({"/a/-", "30"});
+  doc.applyOverride({"/b/d/e", "2"});
+  doc.applyOverride({"/z", "[1, 2]"});
+  EXPECT_EQ(doc.root()["a"].size(), 3u);
+  EXPECT_EQ(doc.root()["b"]["d"]["e"].get<int>(), 2);
+  // The values from the file keep their places; the new ones have none.
+  expectAt(doc, text, "/a/0", "10");
+  expectAt(doc, text, "/a/1", "20");
+  expectAt(doc, text, "/b/c", "1}");
+  EXPECT_EQ(doc.valueLoc("/a/2").line, 0);
+  EXPECT_EQ(doc.valueLoc("/b/d/e").line, 0);
+  EXPECT_EQ(doc.valueLoc("/z").line, 0);
+  EXPECT_TRUE(doc.fromOverride("/b/d/e"));
+  EXPECT_FALSE(doc.fromOverride("/b/c"));
+}
