@@ -93,6 +93,20 @@ std::array<glm::dvec4, 4> segmentBezier(const CurveBuffers& b, std::size_t segme
   return toBezier(b.basis, c);
 }
 
+CurveBuffers emptyBezierLike(const CurveBuffers& b) {
+  CurveBuffers out;
+  out.curveIndex = b.curveIndex;
+  out.basis = CurveBasis::Bezier;
+  out.style = b.style;
+  out.source = b.source;
+  out.exact = b.exact;
+  out.maxError = b.maxError;
+  out.tolerance = b.tolerance;
+  out.minRadius = b.minRadius;
+  out.maxRadius = b.maxRadius;
+  return out;
+}
+
 SegmentPoint evaluateSegment(const CurveBuffers& b, std::size_t segment, double u) {
   return evaluateBezierSegment(segmentBezier(b, segment), u);
 }

@@ -63,6 +63,11 @@ struct CurveBuffers {
   std::size_t bytes() const;
 };
 
+/// No segments yet, Bezier basis, and b's curve, cross-section, source, error and radius
+/// bounds: what an exact re-cut of b into Bezier pieces (curve_split, flat_tessellation)
+/// starts from.
+CurveBuffers emptyBezierLike(const CurveBuffers& b);
+
 /// A point of a drawn segment with derivatives with respect to the local u.
 struct SegmentPoint {
   Vec3 p{0.0};

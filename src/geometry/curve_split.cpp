@@ -48,15 +48,7 @@ CurveBuffers splitForTracing(const CurveBuffers& b, const CurveSplit& split) {
     any = any || pieces[s] > 1;
   }
   if (!any) return out;
-  out.curveIndex = b.curveIndex;
-  out.basis = CurveBasis::Bezier;
-  out.style = b.style;
-  out.source = b.source;
-  out.exact = b.exact;
-  out.maxError = b.maxError;
-  out.tolerance = b.tolerance;
-  out.minRadius = b.minRadius;
-  out.maxRadius = b.maxRadius;
+  out = emptyBezierLike(b);
   std::size_t total = 0;
   for (int k : pieces) total += static_cast<std::size_t>(k);
   out.vertices.reserve(3 * total + m);

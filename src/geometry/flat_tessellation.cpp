@@ -80,15 +80,7 @@ int prepareFlatCurve(CurveBuffers& b, const CameraDesc& camera, int imageHeight)
     split = requiredTessellation(b, s, camera, imageHeight) > kMaxTessellationRate;
   }
   if (split) {
-    CurveBuffers out;
-    out.curveIndex = b.curveIndex;
-    out.basis = CurveBasis::Bezier;
-    out.style = b.style;
-    out.source = b.source;
-    out.exact = b.exact;
-    out.maxError = b.maxError;
-    out.minRadius = b.minRadius;
-    out.maxRadius = b.maxRadius;
+    CurveBuffers out = emptyBezierLike(b);
     for (std::size_t s = 0; s < b.segmentCount(); ++s) {
       const std::array<glm::dvec4, 4> bz = segmentBezier(b, s);
       const int need = required(bz, camera, imageHeight);
