@@ -7,6 +7,7 @@
 #include "geometry/embree_scene.h"
 
 #include "curves/check.h"
+#include "geometry/hit_frame.h"
 #include "geometry/ray_offset.h"
 
 #include <glm/geometric.hpp>
@@ -17,40 +18,9 @@
 
 namespace ct {
 
+using namespace hitframe;
+
 namespace {
-
-Vec3 safeNormalize(const Vec3& v, const Vec3& fallback) {
-  const double l = glm::length(v);
-  return l > 0.0 && std::isfinite(l) ? v / l : fallback;
-}
-
-/// Any unit vector perpendicular to unit n.
-Vec3 anyPerpendicular(const Vec3& n) {
-  const Vec3 a = std::abs(n.x) < 0.6 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-  return glm::normalize(a - glm::dot(a, n) * n);
-}
-
-/// Unit v with its component along unit t removed (fallback when v is parallel to t).
-Vec3 perpendicularPart(const Vec3& v, const Vec3& t, const Vec3& fallback) {
-  return safeNormalize(v - glm::dot(v, t) * t, fallback);
-}
-
-/// Across-width coordinate of radial direction R seen along ray direction d on an axis
-/// with tangent T: R . normalize(T x d), i.e. +1 / -1 at the silhouettes, 0 facing the ray.
-double acrossOf(const Vec3& radial, const Vec3& tangent, const Vec3& d) {
-  const Vec3 b = glm::cross(tangent, d);
-  const double l = glm::length(b);
-  return l > 0.0 ? std::clamp(glm::dot(radial, b / l), -1.0, 1.0) : 0.0;
-}
-
-Vec3f toF(const Vec3& v) { return Vec3f(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)); }
-
-void setFrame(SurfaceHit& hit, const Vec3& position, const Vec3& ng, const Vec3& ns, const Vec3& tangent) {
-  hit.position = toF(position);
-  hit.geometricNormal = toF(ng);
-  hit.shadingNormal = toF(ns);
-  hit.tangent = toF(tangent);
-}
 
 RTCRayHit toEmbree(const Ray& ray) {
   RTCRayHit rh{};
@@ -82,6 +52,58 @@ bool EmbreeTraceableScene::intersect(const Ray& ray, SurfaceHit& hit) const {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   fillHit(ray, rh, hit);
   return true;
+}
+
+void EmbreeTraceableScene::intersectCoherent(const Ray* rays, int n, SurfaceHit* hits, bool* found) const {
+  // Embree's packet traversal shares the node tests of neighbouring rays. The hits are
+  // those of rtcIntersect1 up to the last bits of t and u: the packet kernels round
+  // differently (EmbreeScene.CoherentBatchesFindTheHitsOfSingleRays). Measured with
+  // strand_bench, primary rays: +3 % at 10^4 strands, +1 % at 10^5.
+  constexpr int kLanes = 16;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  for (int base = 0; base < n; base += kLanes) {
+    const int m = std::min(kLanes, n - base);
+    alignas(64) int valid[kLanes];
+    alignas(64) RTCRayHit16 packet;
+    for (int k = 0; k < kLanes; ++k) {
+      valid[k] = k < m ? -1 : 0;
+      const RTCRayHit one = toEmbree(rays[base + std::min(k, m - 1)]);
+      packet.ray.org_x[k] = one.ray.org_x;
+      packet.ray.org_y[k] = one.ray.org_y;
+      packet.ray.org_z[k] = one.ray.org_z;
+      packet.ray.tnear[k] = one.ray.tnear;
+      packet.ray.dir_x[k] = one.ray.dir_x;
+      packet.ray.dir_y[k] = one.ray.dir_y;
+      packet.ray.dir_z[k] = one.ray.dir_z;
+      packet.ray.time[k] = one.ray.time;
+      packet.ray.tfar[k] = one.ray.tfar;
+      packet.ray.mask[k] = one.ray.mask;
+      packet.ray.id[k] = static_cast<unsigned>(k);
+      packet.ray.flags[k] = one.ray.flags;
+      packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, m_scene.get(), &ctx, &packet);
+    for (int k = 0; k < m; ++k) {
+      const int i = base + k;
+      found[i] = packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+      if (!found[i]) continue;
+      RTCRayHit one = toEmbree(rays[i]);
+      one.ray.tfar = packet.ray.tfar[k];
+      one.hit.Ng_x = packet.hit.Ng_x[k];
+      one.hit.Ng_y = packet.hit.Ng_y[k];
+      one.hit.Ng_z = packet.hit.Ng_z[k];
+      one.hit.u = packet.hit.u[k];
+      one.hit.v = packet.hit.v[k];
+      one.hit.primID = packet.hit.primID[k];
+      one.hit.geomID = packet.hit.geomID[k];
+      one.hit.instID[0] = packet.hit.instID[0][k];
+      fillHit(rays[i], one, hits[i]);
+    }
+  }
 }
 
 bool EmbreeTraceableScene::occluded(const Ray& ray) const {
@@ -136,20 +158,8 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
     case GeomKind::OverlayLines:
     case GeomKind::OverlayCones: {
       const LineSet& set = g.kind == GeomKind::OverlayLines ? m_lines : m_cones;
-      const LineRecord& rec = set.records[prim];
       const glm::vec4 a = set.vertices[set.indices[prim]], b = set.vertices[set.indices[prim] + 1];
-      const Vec3 pa(a), pb(b);
-      const Vec3 axis = safeNormalize(pb - pa, anyPerpendicular(ngEmbree));
-      const double u = std::clamp(static_cast<double>(rh.hit.u), 0.0, 1.0);
-      // Embree's cone and cone-sphere normals are exact and outward.
-      setFrame(hit, x, ngEmbree, ngEmbree, axis);
-      hit.kind = SurfaceHit::Kind::Overlay;
-      hit.curveIndex = rec.curveIndex;
-      hit.curveParam = rec.t0 + u * (rec.t1 - rec.t0);
-      hit.material = rec.material;
-      hit.radius = static_cast<float>(a.w + u * (b.w - a.w));
-      const Vec3 radial = perpendicularPart(x - (pa + u * (pb - pa)), axis, ngEmbree);
-      hit.across = static_cast<float>(acrossOf(radial, axis, dn));
+      fillLineHit(set.records[prim], Vec3(a), Vec3(b), a.w, b.w, rh.hit.u, x, dn, ngEmbree, hit);
       return;
     }
     case GeomKind::ObjectSpheres: {
@@ -191,6 +201,22 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
       return;
     }
   }
+}
+
+void EmbreeTraceableScene::fillLineHit(const LineRecord& rec, const Vec3& pa, const Vec3& pb, double ra,
+                                       double rb, double uEmbree, const Vec3& x, const Vec3& d,
+                                       const Vec3& ng, SurfaceHit& hit) {
+  const Vec3 axis = safeNormalize(pb - pa, anyPerpendicular(ng));
+  const double u = std::clamp(uEmbree, 0.0, 1.0);
+  // Embree's cone and cone-sphere normals are exact and outward.
+  setFrame(hit, x, ng, ng, axis);
+  hit.kind = SurfaceHit::Kind::Overlay;
+  hit.curveIndex = rec.curveIndex;
+  hit.curveParam = rec.t0 + u * (rec.t1 - rec.t0);
+  hit.material = rec.material;
+  hit.radius = static_cast<float>(ra + u * (rb - ra));
+  const Vec3 radial = perpendicularPart(x - (pa + u * (pb - pa)), axis, ng);
+  hit.across = static_cast<float>(acrossOf(radial, axis, d));
 }
 
 void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim,

@@ -401,20 +401,10 @@ void EmbreeTraceableScene::fillMovingHit(const Ray& ray, const RTCRayHit& rh, co
     }
     case GeomKind::OverlayLines:
     case GeomKind::OverlayCones: {
-      const LineRecord& rec = p.lines.records[prim];
       const glm::vec4 va = p.lines.vertices[p.lines.indices[prim]],
                       vb = p.lines.vertices[p.lines.indices[prim] + 1];
-      const Vec3 pa = a.applyPoint(Vec3(va)), pb = a.applyPoint(Vec3(vb));
-      const Vec3 axis = safeNormalize(pb - pa, anyPerpendicular(ng));
-      const double u = std::clamp(static_cast<double>(rh.hit.u), 0.0, 1.0);
-      setFrame(hit, x, ng, ng, axis);
-      hit.kind = SurfaceHit::Kind::Overlay;
-      hit.curveIndex = rec.curveIndex;
-      hit.curveParam = rec.t0 + u * (rec.t1 - rec.t0);
-      hit.material = rec.material;
-      hit.radius = static_cast<float>(va.w + u * (vb.w - va.w));
-      const Vec3 radial = perpendicularPart(x - (pa + u * (pb - pa)), axis, ng);
-      hit.across = static_cast<float>(acrossOf(radial, axis, d));
+      fillLineHit(p.lines.records[prim], a.applyPoint(Vec3(va)), a.applyPoint(Vec3(vb)), va.w, vb.w, rh.hit.u,
+                  x, d, ng, hit);
       return;
     }
     case GeomKind::ObjectSpheres: {

@@ -29,6 +29,8 @@ class EmbreeTraceableScene final : public TraceableScene {
                        const std::function<void(const std::string&)>& warn);
 
   bool intersect(const Ray& ray, SurfaceHit& hit) const override;
+  /// Packets of 16 (rtcIntersect16, coherent context).
+  void intersectCoherent(const Ray* rays, int n, SurfaceHit* hits, bool* found) const override;
   bool occluded(const Ray& ray) const override;
   Ray spawnRay(const SurfaceHit& from, const Vec3f& dir, float tfar) const override;
   Ray spawnRayTo(const SurfaceHit& from, const Vec3f& to) const override;
@@ -140,6 +142,9 @@ class EmbreeTraceableScene final : public TraceableScene {
   void fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceHit& hit) const;
   void fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim, double u, const Vec3& x,
                     const Vec3& d, const Vec3& ng, SurfaceHit& hit) const;
+  /// An overlay line or cone from pa to pb (radii ra, rb; world space) hit at x, local u.
+  static void fillLineHit(const LineRecord& rec, const Vec3& pa, const Vec3& pb, double ra, double rb,
+                          double u, const Vec3& x, const Vec3& d, const Vec3& ng, SurfaceHit& hit);
 
   EmbreeErrorLog m_errors;  // first member: outlives the device that calls it
   int m_threads = 0;        ///< GeometryOptions::threads, for the build

@@ -42,6 +42,12 @@ class TraceableScene {
 
   /// Closest hit in [ray.tnear, ray.tfar], or false.
   virtual bool intersect(const Ray& ray, SurfaceHit& hit) const = 0;
+  /// The closest hits of n rays at once: found[i] says whether ray i hit, hits[i] is set
+  /// only then. The hits of intersect(), ray by ray, up to rounding; a backend may trace
+  /// coherent rays (a camera's, neighbouring film positions) faster together.
+  virtual void intersectCoherent(const Ray* rays, int n, SurfaceHit* hits, bool* found) const {
+    for (int i = 0; i < n; ++i) found[i] = intersect(rays[i], hits[i]);
+  }
   /// Any hit in [ray.tnear, ray.tfar].
   virtual bool occluded(const Ray& ray) const = 0;
   /// A ray leaving `from` in direction dir that cannot re-hit the surface it starts on

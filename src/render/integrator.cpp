@@ -82,26 +82,35 @@ void recordFirstHit(const IntegratorContext& ctx, const SurfaceHit& hit, const S
   r.albedo = m.isEmissive() ? glm::min(m.emission(), glm::vec3(1.0f)) : m.color();
 }
 
+/// The start of an AO or debug sample: false with the miss radiance when the camera ray
+/// hits nothing, else its shading point, with the first-hit fields recorded.
+bool startAtFirstHit(const IntegratorContext& ctx, const Ray& ray, const SurfaceHit* first,
+                     std::uint64_t& rays, SampleResult& r, ShadingPoint& sp) {
+  ++rays;
+  if (!first) {
+    r.radiance = ctx.cameraMiss(glm::normalize(ray.direction));
+    return false;
+  }
+  sp = makeShadingPoint(*first, ray.direction);
+  recordFirstHit(ctx, *first, sp, r);
+  return true;
+}
+
 class AoIntegrator final : public Integrator {
  public:
   explicit AoIntegrator(const IntegratorContext& ctx)
       : m_ctx(ctx), m_distance(static_cast<float>(ctx.desc().integrator.aoDistance)) {}
 
-  SampleResult trace(const Ray& ray, PixelSampler& sampler, std::uint64_t& rays) const override {
+  SampleResult trace(const Ray& ray, const SurfaceHit* first, PixelSampler& sampler,
+                     std::uint64_t& rays) const override {
     SampleResult r;
-    SurfaceHit hit;
-    ++rays;
-    if (!m_ctx.scene().intersect(ray, hit)) {
-      r.radiance = m_ctx.cameraMiss(glm::normalize(ray.direction));
-      return r;
-    }
-    const ShadingPoint sp = makeShadingPoint(hit, ray.direction);
-    recordFirstHit(m_ctx, hit, sp, r);
+    ShadingPoint sp;
+    if (!startAtFirstHit(m_ctx, ray, first, rays, r, sp)) return r;
     const glm::vec3 wi = glm::normalize(Frame(sp.ns).toWorld(sampleCosineHemisphere(sampler.next2D())));
     // Directions under the geometric surface count as blocked (they would enter the object).
     if (glm::dot(wi, sp.ng) <= 0.0f) return r;
     ++rays;
-    const bool blocked = m_ctx.scene().occluded(m_ctx.scene().spawnRay(hit, wi, m_distance));
+    const bool blocked = m_ctx.scene().occluded(m_ctx.scene().spawnRay(*first, wi, m_distance));
     r.radiance = glm::vec3(blocked ? 0.0f : 1.0f);
     return r;
   }
@@ -119,23 +128,17 @@ class DebugIntegrator final : public Integrator {
     }
   }
 
-  SampleResult trace(const Ray& ray, PixelSampler&, std::uint64_t& rays) const override {
+  SampleResult trace(const Ray& ray, const SurfaceHit* first, PixelSampler&, std::uint64_t& rays) const override {
     SampleResult r;
-    SurfaceHit hit;
-    ++rays;
-    if (!m_ctx.scene().intersect(ray, hit)) {
-      r.radiance = m_ctx.cameraMiss(glm::normalize(ray.direction));
-      return r;
-    }
-    const ShadingPoint sp = makeShadingPoint(hit, ray.direction);
-    recordFirstHit(m_ctx, hit, sp, r);
+    ShadingPoint sp;
+    if (!startAtFirstHit(m_ctx, ray, first, rays, r, sp)) return r;
     if (m_mode == IntegratorDesc::Debug::Normal) {
       r.radiance = sp.ns * 0.5f + glm::vec3(0.5f);
       return r;
     }
     // A gentle headlight term keeps the tube shape readable without hiding the colour.
     const float shade = 0.6f + 0.4f * std::abs(glm::dot(sp.ns, sp.wo));
-    r.radiance = shade * colorOf(hit);
+    r.radiance = shade * colorOf(*first);
     return r;
   }
 

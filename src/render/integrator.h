@@ -73,8 +73,12 @@ ShadingPoint makeShadingPoint(const SurfaceHit& hit, const glm::vec3& rayDir);
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  /// Radiance and first-hit data along a camera ray; `rays` is increased by the rays traced.
-  virtual SampleResult trace(const Ray& ray, PixelSampler& sampler, std::uint64_t& rays) const = 0;
+  /// Radiance and first-hit data along a camera ray whose first intersection is `first`
+  /// (nullptr: it misses). The renderer finds those for a batch of camera rays at once
+  /// (TraceableScene::intersectCoherent). `rays` is increased by the rays traced, the
+  /// camera ray included.
+  virtual SampleResult trace(const Ray& ray, const SurfaceHit* first, PixelSampler& sampler,
+                             std::uint64_t& rays) const = 0;
 };
 
 /// The integrator the scene asks for (desc.integrator).

@@ -31,7 +31,8 @@ class PathIntegrator final : public Integrator {
  public:
   explicit PathIntegrator(const IntegratorContext& ctx) : m_ctx(ctx), m_maxDepth(ctx.desc().integrator.maxDepth) {}
 
-  SampleResult trace(const Ray& cameraRay, PixelSampler& sampler, std::uint64_t& rays) const override {
+  SampleResult trace(const Ray& cameraRay, const SurfaceHit* first, PixelSampler& sampler,
+                     std::uint64_t& rays) const override {
     const TraceableScene& scene = m_ctx.scene();
     const auto& lights = m_ctx.lights();
     SampleResult result;
@@ -46,7 +47,13 @@ class PathIntegrator final : public Integrator {
     for (int depth = 0;; ++depth) {
       SurfaceHit hit;
       ++rays;
-      const bool found = scene.intersect(ray, hit);
+      bool found;
+      if (depth == 0) {
+        found = first != nullptr;
+        if (found) hit = *first;
+      } else {
+        found = scene.intersect(ray, hit);
+      }
       const glm::vec3 dir = glm::normalize(ray.direction);
       const float tmax = found ? hit.distance : std::numeric_limits<float>::infinity();
 

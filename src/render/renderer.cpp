@@ -44,6 +44,8 @@ struct SampleBatch {
   int pixel[kCapacity];                ///< index of the pixel in its row segment
   int sample[kCapacity];               ///< index of the sample in its pixel
   Ray rays[kCapacity];
+  SurfaceHit hits[kCapacity];  ///< the rays' first intersections, found together
+  bool found[kCapacity];
 
   int size() const { return static_cast<int>(samplers.size()); }
 };
@@ -129,8 +131,11 @@ struct TileRenderer {
           }
         }
         makeRays(batch, x0, y);
+        // Camera rays of one row are coherent: traced together, they share Embree's node tests.
+        scene.intersectCoherent(batch.rays, batch.size(), batch.hits, batch.found);
         for (int i = 0; i < batch.size(); ++i) {
-          const SampleResult r = integrator.trace(batch.rays[i], batch.samplers[static_cast<std::size_t>(i)], rays);
+          const SampleResult r = integrator.trace(batch.rays[i], batch.found[i] ? &batch.hits[i] : nullptr,
+                                                  batch.samplers[static_cast<std::size_t>(i)], rays);
           acc[static_cast<std::size_t>(batch.pixel[i])].add(r, batch.weight[i]);
         }
       }

@@ -9,6 +9,7 @@
 #include "geometry/curve_lowering.h"
 #include "geometry/embree_scene.h"
 #include "geometry_test_support.h"
+#include "scene/scene_parser.h"
 
 #include <gtest/gtest.h>
 
@@ -533,6 +534,60 @@ TEST(EmbreeScene, StaticCurvesOfOneTypeShareAGeometryAndKeepTheirIdentity) {
       // A round tube's front at z = r; a ray-facing ribbon lies in the plane of its axis.
       EXPECT_NEAR(hit.distance, k % 3 == 2 ? 5.0 : 5.0 - 0.05, 1e-4) << "curve " << k;
     }
+  }
+}
+
+
+TEST(EmbreeScene, CoherentBatchesFindTheHitsOfSingleRays) {
+  // Packets of 16 (rtcIntersect16) against rtcIntersect1, ray by ray, through scenes with
+  // round and flat curves, polylines, control-point overlays (filtered cap spheres),
+  // objects and moving curves: the same surfaces, curves and parameters, and distances
+  // equal up to rounding. Batches of 1, 5, 16, 37 and 64 rays cover partial packets.
+  for (const char* name : {"showcase", "shapes", "motion_throw", "hair"}) {
+    const SceneDesc desc = loadScene(std::string(CT_SOURCE_DIR) + "/scenes/" + name + ".json");
+    const auto built = build(desc);
+    const Aabb box = built.scene->bounds();
+    const Vec3 eye = desc.camera.eye;
+    std::vector<Ray> rays;
+    const int nx = 73, ny = 41;
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const Vec3 target(box.lo.x + (i + 0.5) / nx * (box.hi.x - box.lo.x),
+                          box.lo.y + (j + 0.5) / ny * (box.hi.y - box.lo.y), 0.5 * (box.lo.z + box.hi.z));
+        Ray r = ray(Vec3f(eye), Vec3f(glm::normalize(target - eye)));
+        r.time = static_cast<float>((i * 7 + j * 3) % 11) / 10.0f;
+        rays.push_back(r);
+      }
+    }
+    std::size_t hits = 0;
+    std::size_t next = 0;
+    for (int batch = 0; next < rays.size(); ++batch) {
+      const int n = static_cast<int>(std::min<std::size_t>(std::vector<std::size_t>{1, 5, 16, 37, 64}[batch % 5], rays.size() - next));
+      std::vector<SurfaceHit> together(static_cast<std::size_t>(n));
+      std::unique_ptr<bool[]> found(new bool[static_cast<std::size_t>(n)]);
+      built.scene->intersectCoherent(&rays[next], n, together.data(), found.get());
+      for (int k = 0; k < n; ++k) {
+        const Ray& r = rays[next + static_cast<std::size_t>(k)];
+        SurfaceHit alone;
+        const bool foundAlone = built.scene->intersect(r, alone);
+        ASSERT_EQ(found[static_cast<std::size_t>(k)], foundAlone) << name << " ray " << next + k;
+        if (!foundAlone) continue;
+        ++hits;
+        const SurfaceHit& h = together[static_cast<std::size_t>(k)];
+        EXPECT_EQ(h.kind, alone.kind) << name << " ray " << next + k;
+        EXPECT_EQ(h.geomID, alone.geomID);
+        EXPECT_EQ(h.curveIndex, alone.curveIndex);
+        EXPECT_EQ(h.objectIndex, alone.objectIndex);
+        EXPECT_EQ(h.material, alone.material);
+        EXPECT_EQ(h.time, alone.time);
+        EXPECT_NEAR(h.distance, alone.distance, 1e-5 * alone.distance) << name << " ray " << next + k;
+        EXPECT_NEAR(h.curveParam, alone.curveParam, 1e-4);
+        EXPECT_LT(glm::length(Vec3(h.position) - Vec3(alone.position)), 1e-5 * alone.distance);
+      }
+      next += static_cast<std::size_t>(n);
+    }
+    // The grids really hit the scenes (else the comparison would prove nothing).
+    EXPECT_GT(hits, rays.size() / 20) << name;
   }
 }
 
