@@ -278,6 +278,9 @@ Document::Document(std::string text, std::string file)
   const char* cursor = m_text.data();
   const char* begin = m_text.data();
   const char* end = begin + m_text.size();
+  // Room for as many location nodes as the text could hold values (one per two bytes,
+  // at most kMaxValues): reserved, not touched, so the pool never moves while it fills.
+  m_locPool.reserve(std::min(m_text.size() / 2 + 1, kMaxValues));
   LocatingSax sax(*this, &cursor);
   nlohmann::ordered_json::sax_parse(CountingIterator(begin, &cursor),
                                     CountingIterator(end, &cursor), &sax,
