@@ -15,6 +15,17 @@ option(CT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(CT_BUILD_TESTS "Build the test suite" ON)
 option(CT_BUILD_BENCH "Build the benchmarks" ON)
 option(CT_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; instruments every library)" OFF)
+# The OpenImageIO code as a module loaded on first use (src/image/image_module.h), so that
+# processes which never touch an image start in milliseconds. OFF links it into ct_image,
+# the default of the fuzz build: libFuzzer's coverage of code loaded after start-up is
+# unreliable.
+if(CT_FUZZ)
+  set(_ct_image_module_default OFF)
+else()
+  set(_ct_image_module_default ON)
+endif()
+option(CT_IMAGE_MODULE "Load the OpenImageIO backend with dlopen on first use (else link it in)"
+       ${_ct_image_module_default})
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)

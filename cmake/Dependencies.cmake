@@ -2,6 +2,7 @@
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
 find_package(embree 3.13 REQUIRED)
 find_package(OpenImageIO 2.4 REQUIRED)

@@ -20,6 +20,7 @@
 #include "cli/output_checks.h"
 #include "cli/scene_jobs.h"
 #include "image/image_hash.h"
+#include "image/image_module.h"
 #include "image/pending_files.h"
 #include "render/interrupt.h"
 #include "render/output.h"
@@ -193,6 +194,7 @@ ShardSpec chooseShard(const std::string& flag) {
 /// Renders one input into its outputs and fills the manifest entry.
 void renderItem(const BatchItem& item, const BatchCliOptions& o, const std::string& outDir,
                 int threads, ManifestEntry& entry) {
+  throwIfImageModuleFailed();  // this input fails with the loader's message, before rendering
   std::vector<std::string> paths;
   for (const std::string& f : item.outputs) paths.push_back((fs::path(outDir) / f).string());
   std::optional<std::pair<int, int>> res;
@@ -306,6 +308,10 @@ int runBatch(const BatchCliOptions& o) {
     }
   }
   const std::size_t toRender = static_cast<std::size_t>(std::count(todo.begin(), todo.end(), true));
+  // Rendering writes images (and reads them back for the manifest's hashes): load the image
+  // module while the inputs are parsed and rendered. A dry run or an up-to-date shard needs none.
+  const ImageModulePreload preload =
+      !o.dryRun && toRender > 0 ? preloadImageModule() : ImageModulePreload();
 
   if (o.dryRun || !o.quiet) {
     std::printf("shard %d/%d: %zu of %zu inputs, %zu to render\n", shard.index, shard.count,

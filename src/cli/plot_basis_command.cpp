@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 
 #include "cli/scene_jobs.h"
+#include "image/image_module.h"
 #include "render/output.h"
 #include "scene/basis_plot.h"
 
@@ -50,7 +51,10 @@ int runPlot(const PlotCliOptions& o) {
   const std::string output = o.output.empty() ? "out/basis_" + o.type + ".png" : o.output;
   validateOutputPath(output);
 
+  // The plot is lettered and written: load the image module while it is built and rendered.
+  const ImageModulePreload preload = preloadImageModule();
   const BasisPlot plot = makeBasisPlot(po);
+  throwIfImageModuleFailed();
   const RenderedScene rendered = renderSceneDesc(plot.scene, o.threads, plot.scene.file);
   const bool linear = isLinearOutput(output);
   const Image image = renderedImage(rendered, plot.scene, plot.labels, linear);

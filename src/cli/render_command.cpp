@@ -16,6 +16,7 @@
 #include "cli/scene_jobs.h"
 
 #include "geometry/traceable_scene.h"
+#include "image/image_module.h"
 #include "render/interrupt.h"
 #include "render/output.h"
 #include "render/renderer.h"
@@ -117,6 +118,11 @@ int runRender(const RenderCliOptions& o) {
   if (sequence)
     for (int f : frames)
       for (const std::string& path : outputs) checkOutputPath(frameOutputPath(path, f), sceneInputFiles(desc));
+  // Images will be written: load the image module while the scene is built and rendered. Not
+  // earlier: a scene that fails to parse then never pays for the load, and the parser (TBB on
+  // every core) and the load slowed each other down more than the overlap gained
+  // (README.md, "The image module").
+  const ImageModulePreload preload = preloadImageModule();
 
   installInterruptHandlers();
   struct Restore {
@@ -143,6 +149,8 @@ int runRender(const RenderCliOptions& o) {
         std::cerr << "curvetrace: interrupted before rendering; nothing written\n";
       return interruptExitStatus();
     }
+    // No render whose result could not be written (a load still in progress is not waited for).
+    throwIfImageModuleFailed();
 
     RenderOptions ro;
     ro.threads = o.threads.value_or(0);

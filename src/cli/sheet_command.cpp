@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 
 #include "cli/scene_jobs.h"
+#include "image/image_module.h"
 #include "render/interrupt.h"
 #include "scene/sheet_parser.h"
 
@@ -58,6 +59,9 @@ int runSheet(const SheetCliOptions& o) {
 
   const auto start = std::chrono::steady_clock::now();
   const SheetDesc sheet = loadSheet(o.sheet, overrides);
+  // A sheet is an image: load the image module while the cells are rendered (after parsing,
+  // as in `render`).
+  const ImageModulePreload preload = preloadImageModule();
   installInterruptHandlers();
   struct Restore {
     ~Restore() { removeInterruptHandlers(); }
@@ -69,6 +73,7 @@ int runSheet(const SheetCliOptions& o) {
   ro.quiet = o.quiet;
   ro.cancel = &interruptFlag();
   const ThreadPlan plan = planSheetThreads(sheet.cells.size(), o.threads);
+  throwIfImageModuleFailed();  // not worth rendering cells that could not be written
   const SheetRenderResult result = renderSheetTo(sheet, {output}, ro);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

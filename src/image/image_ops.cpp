@@ -1,31 +1,15 @@
-// Resampling, cropping and channel selection; see image_ops.h.
+// Resampling (in the image backend, image_backend.h), cropping and channel selection; see
+// image_ops.h.
 #include "image/image_ops.h"
 
 #include "curves/check.h"
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "image/image_module.h"
 
 namespace ct {
 
 Image resizeImage(const Image& src, int width, int height) {
   CT_CHECK(width > 0 && height > 0 && src.width > 0 && src.height > 0);
-  OIIO::ImageSpec spec(src.width, src.height, src.channelCount(), OIIO::TypeDesc::FLOAT);
-  spec.channelnames = src.channels;
-  // Wrap the caller's pixels without copying; OIIO only reads them.
-  const OIIO::ImageBuf in(spec, const_cast<float*>(src.pixels.data()));
-  const OIIO::ROI roi(0, width, 0, height, 0, 1, 0, src.channelCount());
-  OIIO::ImageBuf out = OIIO::ImageBufAlgo::resize(in, "", 0.0f, roi);
-  if (out.has_error())
-    throw ImageError("resize to " + std::to_string(width) + "x" + std::to_string(height) +
-                     " failed: " + out.geterror());
-  Image r;
-  r.width = width;
-  r.height = height;
-  r.channels = src.channels;
-  r.pixels.assign(static_cast<std::size_t>(width) * height * src.channels.size(), 0.0f);
-  out.get_pixels(roi, OIIO::TypeDesc::FLOAT, r.pixels.data());
-  return r;
+  return imageBackend().resizeImage(src, width, height);
 }
 
 Image cropImage(const Image& src, const PixelRect& rect) {

@@ -1,18 +1,19 @@
-// Text through OIIO: the glyphs are rendered as white coverage into a small
+// Text through OIIO (the image backend's measureText and renderTextCoverage,
+// image_backend.h): the glyphs are rendered as white coverage into a small
 // one-channel buffer just large enough for the ink, then composited "over" the
-// target image. This works for any channel layout (only colour and alpha are
+// target image here. This works for any channel layout (only colour and alpha are
 // touched) and any colour, and alignment is by the ink box, so a test can know
 // exactly which pixels the text may cover.
 
 #include "image/text.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "image/image_module.h"
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 namespace ct {
 
@@ -33,7 +34,7 @@ struct Run {
   int size = 16;
   int dx = 0;
   int dy = 0;
-  OIIO::ROI ink;  ///< relative to the run's own origin
+  TextInk ink;  ///< relative to the run's own origin
 };
 
 /// ASCII with every other byte sequence (a UTF-8 character) replaced by one '?'.
@@ -48,13 +49,6 @@ std::string asciiOnly(const std::string& text) {
     }
   }
   return out;
-}
-
-OIIO::ROI inkBox(const std::string& text, int size, const std::string& font) {
-  const OIIO::ROI box = OIIO::ImageBufAlgo::text_size(text, size, font);
-  if (!box.defined())
-    throw ImageError("cannot measure text with font " + font + ": " + OIIO::geterror());
-  return box;
 }
 
 /// Splits into normal and subscript runs and places them along the baseline.
@@ -97,7 +91,7 @@ std::vector<Run> layoutRuns(const std::string& raw, const TextStyle& style,
     r.text = part;
     r.size = sub ? std::max(4, static_cast<int>(std::lround(0.7 * style.size))) : style.size;
     r.dy = sub ? static_cast<int>(std::lround(0.25 * style.size)) : 0;
-    r.ink = inkBox(part, r.size, font);
+    r.ink = imageBackend().measureText(part, r.size, font);
     r.dx = pen;
     // The ink box ends at the last glyph's ink; leave a small letter gap before the next run.
     pen += r.ink.xend + std::max(1, r.size / 10);
@@ -107,7 +101,7 @@ std::vector<Run> layoutRuns(const std::string& raw, const TextStyle& style,
 }
 
 /// Union of the runs' ink boxes relative to the text's origin.
-OIIO::ROI unionBox(const std::vector<Run>& runs) {
+TextInk unionBox(const std::vector<Run>& runs) {
   int x0 = INT_MAX, y0 = INT_MAX, x1 = INT_MIN, y1 = INT_MIN;
   for (const Run& r : runs) {
     x0 = std::min(x0, r.dx + r.ink.xbegin);
@@ -115,15 +109,15 @@ OIIO::ROI unionBox(const std::vector<Run>& runs) {
     y0 = std::min(y0, r.dy + r.ink.ybegin);
     y1 = std::max(y1, r.dy + r.ink.yend);
   }
-  if (runs.empty()) return OIIO::ROI(0, 0, 0, 0);
-  return OIIO::ROI(x0, x1, y0, y1);
+  if (runs.empty()) return {};
+  return {x0, x1, y0, y1};
 }
 
 }  // namespace
 
 PixelRect measureText(const std::string& text, const TextStyle& style) {
   if (text.empty()) return {};
-  const OIIO::ROI box = unionBox(layoutRuns(text, style, resolveFont(style)));
+  const TextInk box = unionBox(layoutRuns(text, style, resolveFont(style)));
   return {box.xbegin, box.ybegin, box.width(), box.height()};
 }
 
@@ -132,21 +126,16 @@ void drawText(Image& image, int x, int y, const std::string& text, const TextSty
   if (text.empty() || image.width <= 0 || image.height <= 0) return;
   const std::string font = resolveFont(style);
   const std::vector<Run> runs = layoutRuns(text, style, font);
-  const OIIO::ROI box = unionBox(runs);
+  const TextInk box = unionBox(runs);
   if (box.width() <= 0 || box.height() <= 0) return;
 
   // Coverage buffer with a one-pixel border; the text's origin sits at (ox, oy) in it.
   constexpr int kPad = 1;
   const int bw = box.width() + 2 * kPad, bh = box.height() + 2 * kPad;
-  OIIO::ImageBuf coverage(OIIO::ImageSpec(bw, bh, 1, OIIO::TypeDesc::FLOAT));
-  OIIO::ImageBufAlgo::zero(coverage);
   const int ox = kPad - box.xbegin, oy = kPad - box.ybegin;
-  const float white = 1.0f;
-  for (const Run& r : runs) {
-    if (!OIIO::ImageBufAlgo::render_text(coverage, ox + r.dx, oy + r.dy, r.text, r.size, font,
-                                         OIIO::cspan<float>(&white, 1)))
-      throw ImageError("cannot render text with font " + font + ": " + coverage.geterror());
-  }
+  std::vector<TextPiece> pieces;
+  for (const Run& r : runs) pieces.push_back({r.text, r.size, ox + r.dx, oy + r.dy});
+  const std::vector<float> cov = imageBackend().renderTextCoverage(bw, bh, pieces, font);
 
   // Image position of the buffer's top-left pixel, from the ink-box alignment.
   int left = x;
@@ -173,8 +162,6 @@ void drawText(Image& image, int x, int y, const std::string& text, const TextSty
   const int nc = image.channelCount();
   const int colorChannels = std::min(nc, 3);
   const int alpha = image.channelIndex("A");
-  std::vector<float> cov(static_cast<std::size_t>(bw) * bh);
-  coverage.get_pixels(OIIO::ROI(0, bw, 0, bh, 0, 1, 0, 1), OIIO::TypeDesc::FLOAT, cov.data());
   for (int j = 0; j < bh; ++j) {
     const int py = top + j;
     if (py < 0 || py >= image.height) continue;

@@ -34,3 +34,12 @@ ct_add_gtest(bad_inputs_tests
     bad_inputs_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(bad_inputs_tests curvetrace)
+
+# curvetrace and its dlopen'd image module: which commands load it, and how the image
+# commands fail without it (runs the built executable).
+if(CT_IMAGE_MODULE)
+  ct_add_gtest(image_module_cli_tests
+    SOURCES
+      image_module_cli_test.cpp)
+  add_dependencies(image_module_cli_tests curvetrace)
+endif()
