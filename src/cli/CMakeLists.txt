@@ -17,3 +17,6 @@ target_link_libraries(curvetrace PRIVATE ct_render ct_image ct_geometry ct_scene
                                          CLI11::CLI11 ct_warnings)
 # The binary sits at the top of the build tree: build/curvetrace.
 set_target_properties(curvetrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# `cmake --install build --prefix P` gives P/bin/curvetrace (and, with CT_IMAGE_MODULE, the
+# module in P/lib/curvetrace/, where the executable looks for it: src/image/image_module.h).
+install(TARGETS curvetrace RUNTIME DESTINATION bin)

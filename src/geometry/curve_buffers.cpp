@@ -93,10 +93,10 @@ std::array<glm::dvec4, 4> segmentBezier(const CurveBuffers& b, std::size_t segme
   return toBezier(b.basis, c);
 }
 
-CurveBuffers emptyBezierLike(const CurveBuffers& b) {
+CurveBuffers emptyLike(const CurveBuffers& b) {
   CurveBuffers out;
   out.curveIndex = b.curveIndex;
-  out.basis = CurveBasis::Bezier;
+  out.basis = b.basis;
   out.style = b.style;
   out.source = b.source;
   out.exact = b.exact;
@@ -104,6 +104,12 @@ CurveBuffers emptyBezierLike(const CurveBuffers& b) {
   out.tolerance = b.tolerance;
   out.minRadius = b.minRadius;
   out.maxRadius = b.maxRadius;
+  return out;
+}
+
+CurveBuffers emptyBezierLike(const CurveBuffers& b) {
+  CurveBuffers out = emptyLike(b);
+  out.basis = CurveBasis::Bezier;
   return out;
 }
 

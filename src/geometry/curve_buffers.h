@@ -63,9 +63,12 @@ struct CurveBuffers {
   std::size_t bytes() const;
 };
 
-/// No segments yet, Bezier basis, and b's curve, cross-section, source, error and radius
-/// bounds: what an exact re-cut of b into Bezier pieces (curve_split, flat_tessellation)
-/// starts from.
+/// No segments yet, and b's basis, curve, cross-section, source, error and radius bounds:
+/// what a subset of b's segments starts from (e.g. the one segment of a moving hit).
+CurveBuffers emptyLike(const CurveBuffers& b);
+
+/// emptyLike(b) in the Bezier basis: what an exact re-cut of b into Bezier pieces
+/// (curve_split, flat_tessellation) starts from.
 CurveBuffers emptyBezierLike(const CurveBuffers& b);
 
 /// A point of a drawn segment with derivatives with respect to the local u.

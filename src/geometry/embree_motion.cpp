@@ -360,13 +360,7 @@ void EmbreeTraceableScene::fillMovingHit(const Ray& ray, const RTCRayHit& rh, co
     case GeomKind::Curve: {
       // The one segment hit, with its control points where Embree had them at this time.
       const CurveBuffers& b = p.curve;
-      CurveBuffers seg;
-      seg.curveIndex = b.curveIndex;
-      seg.basis = b.basis;
-      seg.style = b.style;
-      seg.source = b.source;
-      seg.minRadius = b.minRadius;
-      seg.maxRadius = b.maxRadius;
+      CurveBuffers seg = emptyLike(b);
       const std::size_t first = b.indices[prim];
       const std::size_t count =
           b.basis == CurveBasis::Linear || b.basis == CurveBasis::Hermite ? 2 : 4;

@@ -50,6 +50,10 @@ if(CT_IMAGE_MODULE)
   target_link_libraries(ct_image PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
   # Whatever links ct_image gets the module built too (it is no link dependency).
   add_dependencies(ct_image ct_image_oiio)
+  # The installed layout the loader knows: <prefix>/bin/curvetrace finds
+  # <prefix>/lib/curvetrace/curvetrace_oiio.so (a fixed name, not GNUInstallDirs' multiarch
+  # lib folder, because the executable computes it from its own path).
+  install(TARGETS ct_image_oiio LIBRARY DESTINATION lib/curvetrace)
 else()
   add_library(ct_image_oiio STATIC oiio_backend.cpp)
   target_include_directories(ct_image_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -6,7 +6,7 @@
 # (byte for byte) the same batch rendered locally in one process.
 #
 #   CURVETRACE_SLURM_TEST=1 ctest -R slurm_batch_test --output-on-failure
-#   CURVETRACE_SLURM_TEST=1 tests/sheets/slurm_batch_test.sh build/src/cli/curvetrace .
+#   CURVETRACE_SLURM_TEST=1 tests/sheets/slurm_batch_test.sh build/curvetrace .
 #
 # Needs: apt-get install slurm-wlm munge (slurmctld, slurmd, sbatch, munged, mungekey),
 # and root, because slurmd starts job steps as the submitting user. Without
