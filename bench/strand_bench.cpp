@@ -3,7 +3,7 @@
 //   strand_bench [--quick] [--json OUT] [--sizes 1000,10000,...] [--variant single|multi|all]
 //                [--shape round|flat|all] [--res 512] [--spp 1] [--path-spp 1] [--threads 0]
 //                [--seed 1] [--raw full|basic|none] [--no-split] [--split-ratio K] [--scaling]
-//                [--ratio-threads 1]
+//                [--ratio-threads 1] [--raw-only NAME,NAME...]
 //   strand_bench --write-scene FILE --variant single|multi --n N --shape round|flat
 //                [--res 512] [--spp 1] [--seed 1]
 //
@@ -71,6 +71,7 @@ struct Options {
   int threads = 0;
   std::uint64_t seed = 1;
   std::string raw = "full";
+  std::vector<std::string> rawOnly;  ///< --raw-only: these raw variants alone (all when empty)
   bool split = true;
   double splitRatio = CurveSplit{}.lengthRatio;
   bool scaling = false;
@@ -111,6 +112,7 @@ Options parseArgs(int argc, char** argv) {
     else if (a == "--threads") o.threads = std::stoi(value(i));
     else if (a == "--seed") o.seed = std::stoull(value(i));
     else if (a == "--raw") o.raw = value(i);
+    else if (a == "--raw-only") o.rawOnly = splitList(value(i));
     else if (a == "--no-split") o.split = false;
     else if (a == "--split-ratio") o.splitRatio = std::stod(value(i));
     else if (a == "--scaling") o.scaling = true;
@@ -176,8 +178,18 @@ std::vector<RawVariant> rawVariants(const Options& o, const CurveSplit& split) {
         {"merged_adaptive_robust", true, 1, adaptive(split.lengthRatio), robust, 1},
         {"merged_adaptive_compact", true, 1, adaptive(split.lengthRatio), compact, 1},
         {"merged_adaptive_high", true, 1, adaptive(split.lengthRatio), 0, 2},
+        {"merged_adaptive_low", true, 1, adaptive(split.lengthRatio), 0, 0},
     };
     v.insert(v.end(), more.begin(), more.end());
+  }
+  if (!o.rawOnly.empty()) {
+    std::vector<RawVariant> chosen;
+    for (const std::string& name : o.rawOnly) {
+      const auto it = std::find_if(v.begin(), v.end(), [&](const RawVariant& r) { return r.name == name; });
+      if (it == v.end()) throw std::invalid_argument("--raw-only: no raw variant '" + name + "' (with --raw " + o.raw + ")");
+      chosen.push_back(*it);
+    }
+    v = chosen;
   }
   return v;
 }
@@ -376,6 +388,10 @@ bool runOne(const Options& o, const std::string& variant, const std::string& sha
       << o.res << " --spp " << o.spp << " --path-spp " << o.pathSpp << " --threads " << o.threads << " --seed "
       << o.seed << " --raw " << o.raw << " --split-ratio " << o.splitRatio << (o.split ? "" : " --no-split")
       << " --ratio-threads " << o.ratioThreads << (o.scaling ? " --scaling" : "") << (o.quick ? " --quick" : "");
+  if (!o.rawOnly.empty()) {
+    cmd << " --raw-only ";
+    for (std::size_t i = 0; i < o.rawOnly.size(); ++i) cmd << (i ? "," : "") << o.rawOnly[i];
+  }
   FILE* pipe = popen(cmd.str().c_str(), "r");
   if (!pipe) return false;
   char line[512];

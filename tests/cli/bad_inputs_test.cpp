@@ -2,8 +2,10 @@
 // run through the real curvetrace binary, each case in a fresh output folder,
 // and must fail with the expected exit status and message fragments, within a
 // time limit, without a crash, and without leaving any file behind. One test
-// per category; the cases of a category run on parallel threads because each
-// start of the binary costs a few tenths of a second.
+// per category; the cases of a category run on parallel threads, since each is a
+// process of its own (with the image module to load for the image commands).
+
+#include "support/shell_run.h"
 
 #include <gtest/gtest.h>
 
@@ -64,12 +66,7 @@ constexpr double kSanitizerSlowdown = 5.0;
 
 const fs::path kCorpus = fs::path(CT_SOURCE_DIR) / "tests" / "bad_inputs";
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ct::test::readFile;
 
 const json& manifest() {
   static const json m = json::parse(readFile(kCorpus / "cases.json"));

@@ -3,6 +3,7 @@
 // outputs and the noise-aware mode.
 #include "image/colormap.h"
 #include "image/image_io.h"
+#include "support/shell_run.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,36 +18,17 @@
 #include <sstream>
 #include <string>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ct::test::readFile;
+using RunResult = ct::test::ShellResult;
 
 /// A fresh directory per test.
 class DiffCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    m_dir = fs::temp_directory_path() /
-            ("ct_diff_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
-  }
+  void SetUp() override { m_dir = ct::test::freshTestDir("ct_diff_cli_"); }
   void TearDown() override {
     std::error_code ec;
     fs::remove_all(m_dir, ec);
@@ -54,17 +36,7 @@ class DiffCli : public ::testing::Test {
   std::string path(const std::string& name) const { return (m_dir / name).string(); }
 
   /// Runs a shell command with stdout/stderr captured.
-  RunResult run(const std::string& command) const {
-    const std::string out = path(".stdout"), err = path(".stderr");
-    const int status = std::system((command + " >" + out + " 2>" + err).c_str());
-    RunResult r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readFile(out);
-    r.err = readFile(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
-  }
+  RunResult run(const std::string& command) const { return ct::test::runShell(command, m_dir); }
   RunResult diff(const std::string& args) const {
     return run(std::string(CT_CURVETRACE_EXE) + " diff " + args);
   }
@@ -148,9 +120,9 @@ TEST_F(DiffCli, StatisticsAgreeWithIdiff) {
     writeFloatExr(fa, a);
     writeFloatExr(fb, b);
     const RunResult ref = run("idiff -v " + fa + " " + fb);
-    ASSERT_EQ(ref.exitCode, 2) << ref.out << ref.err;
+    ASSERT_EQ(ref.status, 2) << ref.out << ref.err;
     const RunResult ours = diff(fa + " " + fb + " --json " + path("d.json"));
-    ASSERT_EQ(ours.exitCode, 2) << ours.out << ours.err;
+    ASSERT_EQ(ours.status, 2) << ours.out << ours.err;
     const nlohmann::json j = nlohmann::json::parse(readFile(path("d.json")));
     double tol = 0.0;
     const double mean = idiffValue(ref.out, "Mean error", &tol);
@@ -186,20 +158,20 @@ TEST_F(DiffCli, ExitCodesMatchIdiffWhereIdiffIsRight) {
   b.at(5, 6, 1) += 0.3f;
   writeFloatExr(path("a.exr"), a);
   writeFloatExr(path("b.exr"), b);
-  EXPECT_EQ(run("idiff " + path("a.exr") + " " + path("a.exr")).exitCode, 0);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("a.exr")).exitCode, 0);
-  EXPECT_EQ(run("idiff " + path("a.exr") + " " + path("b.exr")).exitCode, 2);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr")).exitCode, 2);
+  EXPECT_EQ(run("idiff " + path("a.exr") + " " + path("a.exr")).status, 0);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("a.exr")).status, 0);
+  EXPECT_EQ(run("idiff " + path("a.exr") + " " + path("b.exr")).status, 2);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr")).status, 2);
   const std::string lenient = " --fail 0.5 --hardfail 0.25";
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + lenient).exitCode, 2);  // max 0.3 > hardfail
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5").exitCode,
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + lenient).status, 2);  // max 0.3 > hardfail
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5").status,
             1);  // warns at 1e-6
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warn 0.5").exitCode, 0);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warnpercent 0.4").exitCode,
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warn 0.5").status, 0);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warnpercent 0.4").status,
             0);  // 1 of 256
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warnpercent 0.3").exitCode,
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --fail 0.5 --warnpercent 0.3").status,
             1);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --failpercent 0.4").exitCode, 1);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --failpercent 0.4").status, 1);
 }
 
 TEST_F(DiffCli, WarnsWhenNothingFails) {
@@ -210,7 +182,7 @@ TEST_F(DiffCli, WarnsWhenNothingFails) {
   writeFloatExr(path("a.exr"), a);
   writeFloatExr(path("b.exr"), b);
   const RunResult r = diff(path("a.exr") + " " + path("b.exr") + " --warn 0.01 --fail 0.1");
-  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("WARNING"), std::string::npos);
 }
 
@@ -223,7 +195,7 @@ TEST_F(DiffCli, NanPixelIsDetectedListedAndFails) {
   writeFloatExr(path("b.exr"), b);
   RunResult r =
       diff(path("a.exr") + " " + path("b.exr") + " --fail 1 --warn 1 --json " + path("d.json"));
-  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("(3, 2, G)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(6, 4, R)"), std::string::npos) << r.out;
   const nlohmann::json j = nlohmann::json::parse(readFile(path("d.json")));
@@ -231,7 +203,7 @@ TEST_F(DiffCli, NanPixelIsDetectedListedAndFails) {
   EXPECT_EQ(j["healthB"]["inf"].get<int>(), 1);
   EXPECT_EQ(j["healthB"]["nanAt"][0]["x"].get<int>(), 3);
   r = diff(path("a.exr") + " " + path("b.exr") + " --fail 1 --warn 1 --allow-nonfinite");
-  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_EQ(r.status, 1) << r.out;
 }
 
 TEST_F(DiffCli, MismatchExitsThreeUnlessReconciled) {
@@ -239,14 +211,14 @@ TEST_F(DiffCli, MismatchExitsThreeUnlessReconciled) {
   writeFloatExr(path("small.exr"), makeImage(8, 8, {"R", "G", "B"}, 0.5f));
   writeFloatExr(path("rgba.exr"), makeImage(16, 16, {"R", "G", "B", "A"}, 0.5f));
   RunResult r = diff(path("a.exr") + " " + path("small.exr"));
-  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_EQ(r.status, 3);
   EXPECT_NE(r.err.find("16x16"), std::string::npos) << r.err;
-  EXPECT_EQ(diff(path("a.exr") + " " + path("small.exr") + " --resize").exitCode, 0);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("small.exr") + " --resize").status, 0);
   r = diff(path("a.exr") + " " + path("rgba.exr"));
-  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_EQ(r.status, 3);
   EXPECT_NE(r.err.find("only in B: A"), std::string::npos) << r.err;
-  EXPECT_EQ(diff(path("a.exr") + " " + path("rgba.exr") + " --channels R,G,B").exitCode, 0);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("rgba.exr") + " --channels R,G,Z").exitCode, 3);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("rgba.exr") + " --channels R,G,B").status, 0);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("rgba.exr") + " --channels R,G,Z").status, 3);
 }
 
 TEST_F(DiffCli, FileErrorsExitFourNamingTheFile) {
@@ -260,15 +232,15 @@ TEST_F(DiffCli, FileErrorsExitFourNamingTheFile) {
   for (const std::string& bad :
        {path("missing.exr"), path("truncated.exr"), path("text.png"), path("text.exr")}) {
     const RunResult r = diff(path("a.exr") + " " + bad);
-    EXPECT_EQ(r.exitCode, 4) << bad << "\n" << r.out << r.err;
+    EXPECT_EQ(r.status, 4) << bad << "\n" << r.out << r.err;
     EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
     const RunResult swapped = diff(bad + " " + path("a.exr"));
-    EXPECT_EQ(swapped.exitCode, 4) << bad;
+    EXPECT_EQ(swapped.status, 4) << bad;
   }
   // An output that cannot be written is a file error too, and leaves nothing behind.
   const RunResult r =
       diff(path("a.exr") + " " + path("a.exr") + " -o " + path("no/such/dir/heat.png"));
-  EXPECT_EQ(r.exitCode, 4);
+  EXPECT_EQ(r.status, 4);
   EXPECT_NE(r.err.find("heat.png"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("no")));
 }
@@ -283,7 +255,7 @@ TEST_F(DiffCli, WritesHeatMapAndErrorExrAtomically) {
   const RunResult r =
       diff(path("a.exr") + " " + path("b.exr") + " --flip off -o " + path("heat.png") + " -o " +
            path("err.exr") + " --json " + path("d.json") + " --junit " + path("j.xml"));
-  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
   EXPECT_EQ(listing(),
             (std::vector<std::string>{"a.exr", "b.exr", "d.json", "err.exr", "heat.png", "j.xml"}));
   const ct::Image heat = ct::readImage(path("heat.png"));
@@ -319,7 +291,7 @@ TEST_F(DiffCli, JsonHoldsEveryStatisticAndTheVerdict) {
   ct::writeImage(path("b.png"), b);
   const RunResult r = diff(path("a.png") + " " + path("b.png") +
                            " --fail 0.05 --warn 0.001 --json " + path("d.json"));
-  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_EQ(r.status, 1) << r.out;
   const nlohmann::json j = nlohmann::json::parse(readFile(path("d.json")));
   EXPECT_EQ(j["verdict"], "WARNING");
   EXPECT_EQ(j["exitCode"], 1);
@@ -340,15 +312,15 @@ TEST_F(DiffCli, CropAndMaskLimitTheComparison) {
   b.at(1, 1, 0) = 0.9f;
   writeFloatExr(path("a.exr"), a);
   writeFloatExr(path("b.exr"), b);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr")).exitCode, 2);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --crop 4,4,8,8").exitCode, 0);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --crop 0,0,8,8").exitCode, 2);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --crop 8,8,8,8").exitCode,
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr")).status, 2);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --crop 4,4,8,8").status, 0);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --crop 0,0,8,8").status, 2);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --crop 8,8,8,8").status,
             3);  // outside the image
   ct::Image mask = makeImage(12, 12, {"Y"}, 1.0f);
   mask.at(1, 1, 0) = 0.0f;
   writeFloatExr(path("mask.exr"), mask);
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --mask " + path("mask.exr")).exitCode, 0);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --mask " + path("mask.exr")).status, 0);
 }
 
 TEST_F(DiffCli, NoiseAwareModeWithVarianceLayers) {
@@ -370,18 +342,18 @@ TEST_F(DiffCli, NoiseAwareModeWithVarianceLayers) {
   writeFloatExr(path("b.exr"), render(2, 0.0f));
   writeFloatExr(path("biased.exr"), render(3, 0.02f));
   RunResult r = diff(path("a.exr") + " " + path("b.exr"));
-  EXPECT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("noise-aware test"), std::string::npos);
   r = diff(path("a.exr") + " " + path("biased.exr"));
-  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_EQ(r.status, 2) << r.out;
   // The pixel metric would fail the unbiased pair.
-  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --metric pixels").exitCode, 2);
+  EXPECT_EQ(diff(path("a.exr") + " " + path("b.exr") + " --metric pixels").status, 2);
 }
 
 TEST_F(DiffCli, BadOptionsAreUsageErrorsNotVerdicts) {
   writeFloatExr(path("a.exr"), makeImage(4, 4, {"R", "G", "B"}, 0.5f));
   for (const char* bad : {" --metric nonsense", " --crop 1,2,3", " --flip maybe", " --fail -1"}) {
     const RunResult r = diff(path("a.exr") + " " + path("a.exr") + bad);
-    EXPECT_GT(r.exitCode, 4) << bad << " " << r.err;
+    EXPECT_GT(r.status, 4) << bad << " " << r.err;
   }
 }

@@ -3,49 +3,29 @@
 // succeed with CURVETRACE_IMAGE_MODULE naming a file that does not exist, and the dynamic
 // loader's own trace (LD_DEBUG=files) shows neither the module nor OpenImageIO. Commands
 // that write images fail with that setting before writing anything, naming the path.
+#include "support/shell_run.h"
+
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-/// "path" for a shell command line (built with += to dodge a GCC 12 -Wrestrict false positive).
-std::string quote(const fs::path& p) {
-  std::string q = "\"";
-  q += p.string();
-  q += '"';
-  return q;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using ct::test::readFile;
+using ct::test::shellQuote;
+using Result = ct::test::ShellResult;
 
 constexpr const char* kMissingModule = "/nonexistent/curvetrace_oiio.so";
 
 class ImageModuleCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() /
-            ("ct_module_cli_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(m_dir);
+    m_dir = ct::test::freshTestDir("ct_module_cli_");
     fs::create_directories(m_dir / "out");
     std::ofstream(path("scene.json")) << R"({
       "camera": {"type": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0], "height": 2},
@@ -66,17 +46,7 @@ class ImageModuleCli : public ::testing::Test {
 
   /// curvetrace `args` with `env` ("NAME=value ...") in front; stdout and stderr captured.
   Result run(const std::string& env, const std::string& args) const {
-    const fs::path out = path("stdout.txt"), err = path("stderr.txt");
-    std::string cmd = env + " " + quote(CT_CURVETRACE_EXE);
-    cmd += " " + args + " >" + quote(out) + " 2>" + quote(err);
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = readFile(out);
-    r.err = readFile(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
+    return ct::test::runShell(env + " " + shellQuote(CT_CURVETRACE_EXE) + " " + args, m_dir);
   }
   /// Run with the module pointed at a file that does not exist, the loader tracing its files.
   Result runWithoutModule(const std::string& args) const {
@@ -103,15 +73,15 @@ bool loadedImageCode(const Result& r) {
 }  // namespace
 
 TEST_F(ImageModuleCli, CommandsWithoutImagesNeverLoadTheModule) {
-  const std::string scene = quote(path("scene.json"));
+  const std::string scene = shellQuote(path("scene.json"));
   const std::vector<std::string> commands = {
       "--version",
       "--help",
       "render --help",
       "sample " + scene + " --samples 5",
       "sample " + scene + " --at 0,0.5 --format json",
-      "import " + quote(path("c.pbrt")) + " -o " + quote(path("out/imported.json")),
-      "batch " + scene + " --out-dir " + quote(path("out/batch")) + " --dry-run",
+      "import " + shellQuote(path("c.pbrt")) + " -o " + shellQuote(path("out/imported.json")),
+      "batch " + scene + " --out-dir " + shellQuote(path("out/batch")) + " --dry-run",
   };
   for (const std::string& args : commands) {
     const Result r = runWithoutModule(args);
@@ -124,8 +94,8 @@ TEST_F(ImageModuleCli, CommandsWithoutImagesNeverLoadTheModule) {
 
 TEST_F(ImageModuleCli, RenderLoadsTheModuleBesideTheExecutable) {
   // The positive control of the test above: here the loader's trace shows the module.
-  const Result r = run("LD_DEBUG=files", "render " + quote(path("scene.json")) + " -o " +
-                                             quote(path("out/a.png")) + " -q");
+  const Result r = run("LD_DEBUG=files", "render " + shellQuote(path("scene.json")) + " -o " +
+                                             shellQuote(path("out/a.png")) + " -q");
   EXPECT_EQ(r.status, 0) << r.err.substr(0, 2000);
   EXPECT_TRUE(loadedImageCode(r));
   const std::string beside =
@@ -135,12 +105,12 @@ TEST_F(ImageModuleCli, RenderLoadsTheModuleBesideTheExecutable) {
 }
 
 TEST_F(ImageModuleCli, ImageCommandsWithoutTheModuleFailNamingItAndWriteNothing) {
-  const std::string scene = quote(path("scene.json"));
-  const std::string out = quote(path("out/image.png"));
+  const std::string scene = shellQuote(path("scene.json"));
+  const std::string out = shellQuote(path("out/image.png"));
   const std::vector<std::string> commands = {
-      "render " + scene + " -o " + out + " -o " + quote(path("out/image.exr")) + " -q",
+      "render " + scene + " -o " + out + " -o " + shellQuote(path("out/image.exr")) + " -q",
       "render " + scene + " -o " + out + " --frames 0:1 -q",
-      "sheet " + quote(path("sheet.json")) + " -o " + out + " -q",
+      "sheet " + shellQuote(path("sheet.json")) + " -o " + out + " -q",
       "plot-basis bezier --res 64x40 --spp 1 -o " + out + " -q",
   };
   for (const std::string& args : commands) {
@@ -156,8 +126,8 @@ TEST_F(ImageModuleCli, ImageCommandsWithoutTheModuleFailNamingItAndWriteNothing)
 
 TEST_F(ImageModuleCli, BatchAndDiffReportAMissingModuleAsTheirFailures) {
   // batch: the input fails with the loader's message (exit 1), and no image is written.
-  Result r = runWithoutModule("batch " + quote(path("scene.json")) + " --out-dir " +
-                              quote(path("out")) + " -q");
+  Result r = runWithoutModule("batch " + shellQuote(path("scene.json")) + " --out-dir " +
+                              shellQuote(path("out")) + " -q");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find(kMissingModule), std::string::npos) << r.err.substr(0, 2000);
   EXPECT_FALSE(fs::exists(path("out/scene.png")));
@@ -167,9 +137,9 @@ TEST_F(ImageModuleCli, BatchAndDiffReportAMissingModuleAsTheirFailures) {
 
   // diff: a file error (exit 4) naming the module.
   const Result rendered =
-      run("", "render " + quote(path("scene.json")) + " -o " + quote(path("a.exr")) + " -q");
+      run("", "render " + shellQuote(path("scene.json")) + " -o " + shellQuote(path("a.exr")) + " -q");
   ASSERT_EQ(rendered.status, 0) << rendered.err;
-  r = runWithoutModule("diff " + quote(path("a.exr")) + " " + quote(path("a.exr")));
+  r = runWithoutModule("diff " + shellQuote(path("a.exr")) + " " + shellQuote(path("a.exr")));
   EXPECT_EQ(r.status, 4);
   EXPECT_NE(r.err.find(kMissingModule), std::string::npos) << r.err.substr(0, 2000);
 }

@@ -4,40 +4,25 @@
 
 #include "scene/hair_file.h"
 #include "scene/scene_parser.h"
+#include "support/shell_run.h"
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
-
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string err;
-};
-
-std::string quote(const fs::path& p) {
-  std::string q = "\"";
-  q += p.string();
-  q += '"';
-  return q;
-}
+using ct::test::shellQuote;
+using Result = ct::test::ShellResult;
 
 class ImportCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() /
-            ("ct_import_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
+    m_dir = ct::test::freshTestDir("ct_import_");
     // 4 strands of 3 segments on a grid, hanging down in -y, thickness 0.02.
     m_hair.hairCount = 4;
     m_hair.pointCount = 16;
@@ -56,17 +41,7 @@ class ImportCommand : public ::testing::Test {
   fs::path path(const std::string& name) const { return m_dir / name; }
 
   Result run(const std::string& args) const {
-    const fs::path err = path("stderr.txt");
-    const std::string cmd =
-        quote(CT_CURVETRACE_EXE) + " " + args + " > /dev/null 2> " + quote(err);
-    Result r;
-    const int raw = std::system(cmd.c_str());
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::ifstream in(err);
-    std::ostringstream s;
-    s << in.rdbuf();
-    r.err = s.str();
-    return r;
+    return ct::test::runShell(shellQuote(CT_CURVETRACE_EXE) + " " + args, m_dir);
   }
 
   fs::path m_dir;
@@ -74,7 +49,7 @@ class ImportCommand : public ::testing::Test {
 };
 
 TEST_F(ImportCommand, HairBecomesARenderableScene) {
-  const Result r = run("import " + quote(path("model.hair")) + " -o " + quote(path("scene.json")));
+  const Result r = run("import " + shellQuote(path("model.hair")) + " -o " + shellQuote(path("scene.json")));
   ASSERT_EQ(r.status, 0) << r.err;
   const ct::SceneDesc s = ct::loadScene(path("scene.json").string());
   ASSERT_EQ(s.curves.size(), 4u);
@@ -89,14 +64,14 @@ TEST_F(ImportCommand, HairBecomesARenderableScene) {
   // The camera sees the model: its look-at point is the centre of the points' bounds.
   EXPECT_NEAR(s.camera.lookAt.x, 0.45, 1e-6);
   EXPECT_NEAR(s.camera.lookAt.y, -0.375, 1e-6);
-  const Result render = run("render " + quote(path("scene.json")) + " --res 32x24 --spp 1 -q -o " +
-                            quote(path("out.png")));
+  const Result render = run("render " + shellQuote(path("scene.json")) + " --res 32x24 --spp 1 -q -o " +
+                            shellQuote(path("out.png")));
   EXPECT_EQ(render.status, 0) << render.err;
   EXPECT_TRUE(fs::exists(path("out.png")));
 }
 
 TEST_F(ImportCommand, LinkAndMaxStrands) {
-  const Result r = run("import " + quote(path("model.hair")) + " -o " + quote(path("linked.json")) +
+  const Result r = run("import " + shellQuote(path("model.hair")) + " -o " + shellQuote(path("linked.json")) +
                        " --link --max-strands 2 --radius-scale 2");
   ASSERT_EQ(r.status, 0) << r.err;
   const ct::SceneDesc s = ct::loadScene(path("linked.json").string());
@@ -109,7 +84,7 @@ TEST_F(ImportCommand, LinkAndMaxStrands) {
 TEST_F(ImportCommand, PbrtCurves) {
   std::ofstream(path("c.pbrt")) << "WorldBegin\nShape \"curve\" \"point3 P\" [0 0 0 1 1 0 2 1 0 3 0 0]"
                                    " \"string type\" \"cylinder\" \"float width\" 0.1\n";
-  const Result r = run("import " + quote(path("c.pbrt")) + " -o " + quote(path("p.json")));
+  const Result r = run("import " + shellQuote(path("c.pbrt")) + " -o " + shellQuote(path("p.json")));
   ASSERT_EQ(r.status, 0) << r.err;
   const ct::SceneDesc s = ct::loadScene(path("p.json").string());
   ASSERT_EQ(s.curves.size(), 1u);
@@ -123,11 +98,11 @@ TEST_F(ImportCommand, BrokenFileFailsWithoutOutput) {
   std::string bytes = ct::serializeHair(m_hair);
   bytes.resize(bytes.size() - 3);
   std::ofstream(path("bad.hair"), std::ios::binary) << bytes;
-  const Result r = run("import " + quote(path("bad.hair")) + " -o " + quote(path("bad.json")));
+  const Result r = run("import " + shellQuote(path("bad.hair")) + " -o " + shellQuote(path("bad.json")));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("byte 320 (thickness array): truncated"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("bad.json")));
-  const Result f = run("import " + quote(path("model.hair")) + " -o x.json --format obj");
+  const Result f = run("import " + shellQuote(path("model.hair")) + " -o x.json --format obj");
   EXPECT_NE(f.status, 0);
 }
 

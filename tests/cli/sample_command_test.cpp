@@ -2,6 +2,8 @@
 // closed forms evaluated here, --at, --derivatives, --bezier, and errors that
 // exit non-zero without leaving an output file.
 
+#include "support/shell_run.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -13,41 +15,19 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-/// "path" for a shell command line (built with += to dodge a GCC 12 -Wrestrict false positive).
-std::string quote(const fs::path& p) {
-  std::string q = "\"";
-  q += p.string();
-  q += '"';
-  return q;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ct::test::readFile;
+using ct::test::shellQuote;
+using Result = ct::test::ShellResult;
 
 class SampleCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() /
-            ("ct_sample_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
+    m_dir = ct::test::freshTestDir("ct_sample_");
     // p(t) = sum B_i^3(t) b_i with b = (0,0) (1,2) (3,2) (4,0); a quadratic q; a circle.
     write("scene.json", R"({"curves": [
       {"type": "bezier", "name": "arc", "points": [[0, 0], [1, 2], [3, 2], [4, 0]]},
@@ -63,20 +43,10 @@ class SampleCommand : public ::testing::Test {
   }
 
   Result run(const std::string& args) const {
-    const fs::path out = path("stdout.txt"), err = path("stderr.txt");
-    std::string cmd = quote(CT_CURVETRACE_EXE);
-    cmd += " " + args + " >" + quote(out) + " 2>" + quote(err);
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = readFile(out);
-    r.err = readFile(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
+    return ct::test::runShell(shellQuote(CT_CURVETRACE_EXE) + " " + args, m_dir);
   }
 
-  std::string scene() const { return quote(path("scene.json")); }
+  std::string scene() const { return shellQuote(path("scene.json")); }
 
   fs::path m_dir;
 };
@@ -268,13 +238,13 @@ TEST_F(SampleCommand, ObjPolylines) {
 
 TEST_F(SampleCommand, OutputFileIsWrittenAtomically) {
   const fs::path out = path("samples.csv");
-  const Result ok = run("sample " + scene() + " --samples 3 -o " + quote(out));
+  const Result ok = run("sample " + scene() + " --samples 3 -o " + shellQuote(out));
   ASSERT_EQ(ok.status, 0) << ok.err;
   EXPECT_EQ(ok.out, "");
   const Result direct = run("sample " + scene() + " --samples 3");
   EXPECT_EQ(readFile(out), direct.out);
   // The extension picks the format when --format is absent.
-  const Result obj = run("sample " + scene() + " --samples 3 -o " + quote(path("s.obj")));
+  const Result obj = run("sample " + scene() + " --samples 3 -o " + shellQuote(path("s.obj")));
   ASSERT_EQ(obj.status, 0) << obj.err;
   EXPECT_EQ(readFile(path("s.obj")).rfind("# curvetrace sample", 0), 0u);
 }
@@ -282,7 +252,7 @@ TEST_F(SampleCommand, OutputFileIsWrittenAtomically) {
 TEST_F(SampleCommand, BadInputExitsNonZeroAndLeavesNoFile) {
   write("broken.json", "{\"curves\": [\n  {\"type\": \"bezier\", \"points\": [[0,0],[1,1]],}\n]}");
   const fs::path out = path("never.csv");
-  const Result r = run("sample " + quote(path("broken.json")) + " -o " + quote(out));
+  const Result r = run("sample " + shellQuote(path("broken.json")) + " -o " + shellQuote(out));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("broken.json:2:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("syntax error"), std::string::npos) << r.err;
@@ -293,14 +263,14 @@ TEST_F(SampleCommand, BadInputExitsNonZeroAndLeavesNoFile) {
 
   write("semantic.json",
         R"({"curves": [{"type": "lagrange", "degree": 3, "points": [[0,0],[1,1],[2,0]]}]})");
-  const Result s = run("sample " + quote(path("semantic.json")) + " -o " + quote(out));
+  const Result s = run("sample " + shellQuote(path("semantic.json")) + " -o " + shellQuote(out));
   EXPECT_EQ(s.status, 1);
   EXPECT_NE(s.err.find("/curves/0/points: a degree-3 Lagrange curve needs 4 points, got 3"),
             std::string::npos)
       << s.err;
   EXPECT_FALSE(fs::exists(out));
 
-  const Result missing = run("sample " + quote(path("nope.json")));
+  const Result missing = run("sample " + shellQuote(path("nope.json")));
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.err.find("nope.json: scene file not found"), std::string::npos) << missing.err;
 }
@@ -327,7 +297,7 @@ TEST_F(SampleCommand, OptionConflictsAndHelp) {
 
 TEST_F(SampleCommand, ShowcaseSamples) {
   const Result r =
-      run("sample " + quote(fs::path(CT_SOURCE_DIR) / "scenes" / "showcase.json") + " --samples 5");
+      run("sample " + shellQuote(fs::path(CT_SOURCE_DIR) / "scenes" / "showcase.json") + " --samples 5");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(lines(r.out).at(0), "curve,t,x,y,z");
   EXPECT_GT(lines(r.out).size(), 5u);

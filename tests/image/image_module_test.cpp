@@ -8,6 +8,7 @@
 #include "image/image_io.h"
 #include "image/image_ops.h"
 #include "image/text.h"
+#include "support/shell_run.h"
 
 #include <gtest/gtest.h>
 
@@ -33,10 +34,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using ct::test::readFile;
 
 /// `count` objects of type T at `offset` of the file, bounds-checked.
 template <typename T>
