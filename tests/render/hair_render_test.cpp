@@ -20,10 +20,7 @@ namespace {
 using test::addCurve;
 using test::buildAndRender;
 using test::orthoScene;
-
-std::unique_ptr<Curve> straightLineX(double half) {
-  return makeBezier({{-half, 0, 0}, {-half / 3, 0, 0}, {half / 3, 0, 0}, {half, 0, 0}});
-}
+using test::straightLineX;
 
 MaterialDesc hairMaterial(HairDesc::Absorption mode, Vec3 sigmaA = Vec3(0.0)) {
   MaterialDesc m;

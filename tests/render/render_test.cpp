@@ -22,10 +22,7 @@ namespace {
 using test::addCurve;
 using test::buildAndRender;
 using test::orthoScene;
-
-std::unique_ptr<Curve> straightLineX(double half) {
-  return makeBezier({{-half, 0, 0}, {-half / 3, 0, 0}, {half / 3, 0, 0}, {half, 0, 0}});
-}
+using test::straightLineX;
 
 TEST(RenderImage, RoundTubeCoversTwoRadiiOverPixelSize) {
   for (double r : {0.3, 0.1}) {

@@ -1,5 +1,7 @@
 #include "render_test_util.h"
 
+#include "curves/piecewise_bezier_curve.h"
+
 #include <algorithm>
 
 namespace ct::test {
@@ -38,6 +40,10 @@ int addCurve(SceneDesc& scene, std::unique_ptr<Curve> curve, double radius, Curv
   c.material = 0;
   scene.curves.push_back(std::move(c));
   return static_cast<int>(scene.curves.size()) - 1;
+}
+
+std::unique_ptr<Curve> straightLineX(double half) {
+  return makeBezier({{-half, 0, 0}, {-half / 3, 0, 0}, {half / 3, 0, 0}, {half, 0, 0}});
 }
 
 std::unique_ptr<TraceableScene> build(const SceneDesc& scene, std::vector<std::string>* warnings) {

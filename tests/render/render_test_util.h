@@ -19,6 +19,10 @@ SceneDesc orthoScene(int width, int height, double viewHeight, int spp);
 int addCurve(SceneDesc& scene, std::unique_ptr<Curve> curve, double radius,
              CurveDesc::Shape shape = CurveDesc::Shape::Round);
 
+/// The cubic Bezier of the straight segment from (-half, 0, 0) to (half, 0, 0), its control
+/// points evenly spaced (so the parameter is proportional to arc length).
+std::unique_ptr<Curve> straightLineX(double half);
+
 /// Builds the traceable scene (warnings are collected into `warnings` when given).
 std::unique_ptr<TraceableScene> build(const SceneDesc& scene, std::vector<std::string>* warnings = nullptr);
 
