@@ -119,9 +119,8 @@ int runRender(const RenderCliOptions& o) {
     for (int f : frames)
       for (const std::string& path : outputs) checkOutputPath(frameOutputPath(path, f), sceneInputFiles(desc));
   // Images will be written: load the image module while the scene is built and rendered. Not
-  // earlier: a scene that fails to parse then never pays for the load, and the parser (TBB on
-  // every core) and the load slowed each other down more than the overlap gained
-  // (README.md, "The image module").
+  // earlier: a scene that fails to parse then never pays for the load, and starting before the
+  // parse gained nothing measurable (docs/performance.md, "Fifth session").
   const ImageModulePreload preload = preloadImageModule();
 
   installInterruptHandlers();

@@ -42,12 +42,10 @@ if(CT_IMAGE_MODULE)
     SOURCES
       image_module_cli_test.cpp)
   add_dependencies(image_module_cli_tests curvetrace)
-endif()
 
-# `cmake --install` into a temporary prefix; the installed curvetrace renders, loading its
-# module from <prefix>/lib/curvetrace.
-if(CT_IMAGE_MODULE)
+  # `cmake --install` into a temporary prefix; the installed curvetrace renders, loading its
+  # module from <prefix>/lib/curvetrace.
   add_test(NAME install_test
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(install_test PROPERTIES TIMEOUT 120)
 endif()

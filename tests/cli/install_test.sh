@@ -2,10 +2,9 @@
 # The installed layout end to end: `cmake --install` into a temporary prefix, then the
 # installed curvetrace renders an image, loading its image module from <prefix>/lib/curvetrace
 # (the dynamic loader's trace names the file), not from the build tree.
-# Usage: install_test.sh BUILD_DIR SOURCE_DIR
+# Usage: install_test.sh BUILD_DIR
 set -euo pipefail
 build=$1
-src=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
