@@ -1,13 +1,14 @@
 // Curves from a file inside a scene: {"file": "model.hair", "format": "hair",
 // "name", "shape", "material", "radius", "radius_scale", "scale", "max_strands",
-// "end_caps", "up", "tolerance", "transform"}. The file's curves are built directly
-// (no JSON round trip), which keeps a 10^5-strand model quick to load.
+// "end_caps", "up", "tolerance", "transform", "motion"}. The file's curves are built
+// directly (no JSON round trip), which keeps a 10^5-strand model quick to load.
 
 #include "scene/curve_file_parser.h"
 
 #include "curves/check.h"
 #include "scene/hair_file.h"
 #include "scene/imported_curves.h"
+#include "scene/motion_parser.h"
 #include "scene/pbrt_file.h"
 
 #include <glm/geometric.hpp>
@@ -25,7 +26,8 @@ std::vector<CurveDesc> parseCurveFile(const Node& node, std::size_t index,
                                       std::size_t maxCurves) {
   const ObjectReader r(node,
                        {"file", "format", "name", "shape", "material", "radius", "radius_scale",
-                        "scale", "max_strands", "end_caps", "up", "tolerance", "transform"},
+                        "scale", "max_strands", "end_caps", "up", "tolerance", "transform",
+                        "motion"},
                        "a curve file entry");
   const Node fileNode = r.require("file");
   const std::string fileName = fileNode.string();
@@ -84,6 +86,10 @@ std::vector<CurveDesc> parseCurveFile(const Node& node, std::size_t index,
   const double tolerance = r.number("tolerance", 0.0, 0.0);
   std::optional<Affine> transform;
   if (auto t = r.get("transform")) transform = parseTransform(*t);
+  // One trajectory for the whole model: every strand moves with the same rigid frame (their
+  // points, after `transform`, are local to it), so they share it.
+  std::shared_ptr<const MotionPath> motion;
+  if (auto m = r.get("motion")) motion = parseMotion(*m);
 
   // Strand colours -> one diffuse material each (the importer already merged equal ones).
   const int firstColor = static_cast<int>(sceneMaterials.size());
@@ -122,6 +128,7 @@ std::vector<CurveDesc> parseCurveFile(const Node& node, std::size_t index,
     d.ribbonUp = up.value_or(ic.up);
     d.material = material ? *material : (ic.color >= 0 ? firstColor + ic.color : 0);
     d.tolerance = tolerance;
+    d.motion = motion;
     d.loc = loc;
     out.push_back(std::move(d));
   }

@@ -8,6 +8,7 @@
 #include "scene/hair_import.h"
 #include "scene/import_scene.h"
 #include "scene/scene_parser.h"
+#include "scene/scene_time.h"
 
 #include <gtest/gtest.h>
 
@@ -315,6 +316,34 @@ TEST_F(HairScene, FileEntryExpandsIntoOneCurvePerStrand) {
   const int m = s.curves[2].material;
   ASSERT_GE(m, 1);
   EXPECT_EQ(s.materials[static_cast<std::size_t>(m)].name.rfind("fur/color", 0), 0u);
+}
+
+TEST_F(HairScene, FileEntryMotionMovesEveryStrandAlongOneTrajectory) {
+  write("model.hair", serializeHair(makeHair(kHairSegments | kHairPoints | kHairThickness)));
+  write("scene.json", R"({"curves": [{"file": "model.hair", "name": "fur",
+      "motion": {"path": {"type": "ballistic", "p0": [0, 1], "v0": [3, 4], "duration": 2},
+                 "time": [10, 12]}},
+      {"type": "bezier", "points": [[0, 0], [1, 1]]}]})");
+  const SceneDesc s = loadScene(path("scene.json"));
+  ASSERT_EQ(s.curves.size(), 4u);
+  ASSERT_TRUE(s.curves[0].motion);
+  for (std::size_t i = 1; i < 3; ++i) EXPECT_EQ(s.curves[i].motion, s.curves[0].motion) << i;
+  EXPECT_FALSE(s.curves[3].motion);  // the next entry stands still
+  // time [10, 12] onto the path's domain [0, 2]: t = 1 at 11 s, with the default gravity.
+  const Vec3 p = s.curves[0].motion->positionAt(11.0);
+  EXPECT_NEAR(p.x, 3.0, 1e-12);
+  EXPECT_NEAR(p.y, 1.0 + 4.0 - 0.5 * 9.81, 1e-12);
+  EXPECT_TRUE(hasMovingGeometry(s));
+
+  // A bad trajectory is an error at its own key, like on a single curve.
+  write("bad.json", R"({"curves": [{"file": "model.hair",
+      "motion": {"path": {"type": "ballistic", "p0": [0, 1], "v0": [3, 4], "duration": -2}}}]})");
+  try {
+    loadScene(path("bad.json"));
+    ADD_FAILURE() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().path.rfind("/curves/0/motion", 0), 0u) << e.loc().path;
+  }
 }
 
 TEST_F(HairScene, MissingOrBrokenFilesAreSceneErrorsAtTheFileKey) {
