@@ -13,6 +13,7 @@ add_library(ct_image STATIC
   noise_aware.cpp
   pending_files.cpp
   pixel_classes.cpp
+  png_chunk_check.cpp
   sheet_layout.cpp
   stat_math.cpp
   text.cpp

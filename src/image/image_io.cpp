@@ -5,6 +5,7 @@
 #include "image/exr_header_check.h"
 #include "image/image_module.h"
 #include "image/pending_files.h"
+#include "image/png_chunk_check.h"
 
 #include <algorithm>
 #include <atomic>
@@ -53,11 +54,17 @@ fs::path temporaryPathFor(const fs::path& target) {
 
 std::atomic<std::uint64_t> g_maxReadValues{std::uint64_t{1} << 31};
 
-/// OpenEXR believes the sizes in a header (exr_header_check.h): check them first.
-void rejectBadExrHeaders(const std::string& path) {
-  if (!hasExrMagic(path)) return;
-  const std::string problem = checkExrHeaders(path, g_maxReadValues.load());
-  if (!problem.empty()) throw ImageError(path + ": corrupt or unreadable OpenEXR file: " + problem);
+/// OpenEXR and libpng believe the sizes a file states (exr_header_check.h,
+/// png_chunk_check.h): check them first. Chosen by content, not extension, because OIIO
+/// tries every reader on a file whose extension it does not know.
+void rejectBadHeaders(const std::string& path) {
+  if (hasExrMagic(path)) {
+    const std::string problem = checkExrHeaders(path, g_maxReadValues.load());
+    if (!problem.empty()) throw ImageError(path + ": corrupt or unreadable OpenEXR file: " + problem);
+  } else if (hasPngMagic(path)) {
+    const std::string problem = checkPngChunks(path);
+    if (!problem.empty()) throw ImageError(path + ": corrupt or truncated PNG file: " + problem);
+  }
 }
 
 }  // namespace
@@ -98,12 +105,12 @@ Image readImage(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw ImageError(path + ": no such file");
   if (fs::is_directory(path, ec)) throw ImageError(path + ": is a directory, not an image");
-  rejectBadExrHeaders(path);
+  rejectBadHeaders(path);
   return imageBackend().readImage(path, g_maxReadValues.load());
 }
 
 std::string readImageAttribute(const std::string& path, const std::string& name) {
-  rejectBadExrHeaders(path);
+  rejectBadHeaders(path);
   return imageBackend().readAttribute(path, name);
 }
 

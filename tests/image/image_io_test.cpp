@@ -244,3 +244,101 @@ TEST(ImageIo, RowsTooWideForA32RowDecodeBlockAreRefusedBeforeReading) {
   EXPECT_EQ(ct::readImage(path).width, 200);
   ct::setMaxImageReadValues(saved);
 }
+
+namespace {
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void writeBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+void putBigEndian32(std::string& bytes, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) bytes[at + i] = static_cast<char>(v >> (24 - 8 * i) & 0xff);
+}
+
+std::string readError(const std::string& path) {
+  try {
+    (void)ct::readImage(path);
+  } catch (const ct::ImageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ImageIo, PngChunkClaimingMoreThanTheFileIsRefusedBeforeLibpngAllocatesIt) {
+  // libpng allocates a text chunk's stated length before reading it: the fuzzer's
+  // 311-byte file claimed 1.8 GB (fuzz/regressions/image/oom-9a44...). The same lie is
+  // planted here in a PNG we wrote, in its metadata's tEXt chunk.
+  TempDir dir("pngchunk");
+  ct::WriteOptions opt;
+  opt.metadata = {{"curvetrace:spp", "16"}};
+  const std::string good = (dir / "good.png").string();
+  ct::writeImage(good, randomImage(4, 3, {"R", "G", "B"}, 11, 0.0f, 1.0f), opt);
+  const std::string bytes = fileBytes(good);
+  const std::size_t text = bytes.find("tEXt");
+  ASSERT_NE(text, std::string::npos) << "the metadata was not written as a tEXt chunk";
+  ASSERT_GE(text, 12u);
+
+  std::string lying = bytes;
+  putBigEndian32(lying, text - 4, 0x6c417370u);
+  // Both a .png name and an unknown extension (OIIO then tries every reader) are checked.
+  for (const char* name : {"lying.png", "lying.img"}) {
+    const std::string path = (dir / name).string();
+    writeBytes(path, lying);
+    const std::string message = readError(path);
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_NE(message.find("chunk 'tEXt' at offset " + std::to_string(text - 4) + " claims 1816228720 bytes"),
+              std::string::npos) << message;
+    EXPECT_NE(message.find("the file has " + std::to_string(bytes.size())), std::string::npos) << message;
+  }
+  // Over PNG's own limit of 2^31 - 1 is said so.
+  std::string over = bytes;
+  putBigEndian32(over, text - 4, 0x80000000u);
+  writeBytes((dir / "over.png").string(), over);
+  EXPECT_NE(readError((dir / "over.png").string()).find("more than PNG allows"), std::string::npos);
+
+  // A file cut inside its image data is truncated, not silently short.
+  const std::size_t idat = bytes.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  writeBytes((dir / "cut.png").string(), bytes.substr(0, idat + 6));
+  EXPECT_NE(readError((dir / "cut.png").string()).find("corrupt or truncated PNG file: chunk 'IDAT'"),
+            std::string::npos) << readError((dir / "cut.png").string());
+
+  // Bytes after IEND are outside the chunk list: the file still reads, metadata included.
+  writeBytes((dir / "tail.png").string(), bytes + std::string(64, '\xff'));
+  EXPECT_EQ(ct::readImage((dir / "tail.png").string()).width, 4);
+  EXPECT_EQ(ct::readImageAttribute((dir / "tail.png").string(), "curvetrace:spp"), "16");
+  EXPECT_EQ(ct::readImageAttribute(good, "curvetrace:spp"), "16");
+}
+
+TEST(ImageIo, ExrAttributeClaimingMoreThanTheFileIsRefused) {
+  TempDir dir("exrattr");
+  ct::WriteOptions opt;
+  opt.metadata = {{"curvetrace:isa", "AVX2"}};
+  const std::string good = (dir / "good.exr").string();
+  ct::writeImage(good, randomImage(4, 3, {"R", "G", "B"}, 12, 0.0f, 1.0f), opt);
+  std::string bytes = fileBytes(good);
+  const std::string attribute("curvetrace:isa\0string\0", 22);
+  const std::size_t at = bytes.find(attribute);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t sizeAt = at + attribute.size();
+  // EXR sizes are little-endian.
+  for (int i = 0; i < 4; ++i) bytes[sizeAt + i] = static_cast<char>(0x40000000u >> (8 * i) & 0xff);
+  const std::string path = (dir / "lying.exr").string();
+  writeBytes(path, bytes);
+  const std::string message = readError(path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("attribute 'curvetrace:isa' claims 1073741824 bytes"), std::string::npos) << message;
+  try {
+    (void)ct::readImageAttribute(path, "curvetrace:isa");
+    ADD_FAILURE() << "the attribute of a lying header was read";
+  } catch (const ct::ImageError& e) {
+    EXPECT_NE(std::string(e.what()).find("claims"), std::string::npos) << e.what();
+  }
+}
