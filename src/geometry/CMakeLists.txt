@@ -6,6 +6,7 @@ add_library(ct_geometry STATIC
   curve_split.cpp
   embree_handles.cpp
   embree_hits.cpp
+  embree_instances.cpp
   embree_motion.cpp
   embree_scene.cpp
   flat_tessellation.cpp

@@ -124,6 +124,10 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
   const Vec3 x = o + static_cast<double>(rh.ray.tfar) * d;
   const Vec3 dn = safeNormalize(d, Vec3(0, 0, 1));
   const Vec3 ngEmbree = safeNormalize(Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), -dn);
+  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {  // shared motion (embree_instances.cpp)
+    fillInstanceHit(ray, rh, hit);
+    return;
+  }
   const GeomInfo& g = m_geoms[rh.hit.geomID];
   const std::uint32_t prim = rh.hit.primID;
   if (g.part >= 0) {  // moving geometry: reconstructed at the ray's time (embree_motion.cpp)
@@ -133,6 +137,7 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
 
   switch (g.kind) {
     case GeomKind::Curve:  // every curve with a geometry of its own moves: handled above
+    case GeomKind::Instance:  // hits report the instanced geometry: handled above
       CT_CHECK(false && "static curves are drawn in groups");
       return;
     case GeomKind::CurveGroup: {
@@ -140,21 +145,9 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
       fillCurveHit(group.drawn, group.curveOf[prim], prim, rh.hit.u, x, dn, ngEmbree, hit);
       return;
     }
-    case GeomKind::AuxSpheres: {
-      const AuxSphere& s = m_aux[prim];
-      const Vec3 n = safeNormalize(x - s.center, ngEmbree);
-      const Vec3 tangent =
-          s.tangent == Vec3(0.0) ? anyPerpendicular(n) : perpendicularPart(s.tangent, n, anyPerpendicular(n));
-      setFrame(hit, s.center + s.radius * n, n, n, tangent);
-      hit.kind = s.overlay ? SurfaceHit::Kind::Overlay : SurfaceHit::Kind::Curve;
-      hit.curveIndex = s.curveIndex;
-      hit.curveParam = s.param;
-      hit.material = s.material;
-      hit.radius = static_cast<float>(s.radius);
-      // Caps continue the tube's across coordinate over the rim.
-      if (!s.overlay && s.tangent != Vec3(0.0)) hit.across = static_cast<float>(acrossOf(n, s.tangent, dn));
+    case GeomKind::AuxSpheres:
+      fillAuxSphereHit(m_aux[prim], x, dn, ngEmbree, hit);
       return;
-    }
     case GeomKind::OverlayLines:
     case GeomKind::OverlayCones: {
       const LineSet& set = g.kind == GeomKind::OverlayLines ? m_lines : m_cones;
@@ -201,6 +194,21 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
       return;
     }
   }
+}
+
+void EmbreeTraceableScene::fillAuxSphereHit(const AuxSphere& s, const Vec3& x, const Vec3& d, const Vec3& ng,
+                                            SurfaceHit& hit) {
+  const Vec3 n = safeNormalize(x - s.center, ng);
+  const Vec3 tangent =
+      s.tangent == Vec3(0.0) ? anyPerpendicular(n) : perpendicularPart(s.tangent, n, anyPerpendicular(n));
+  setFrame(hit, s.center + s.radius * n, n, n, tangent);
+  hit.kind = s.overlay ? SurfaceHit::Kind::Overlay : SurfaceHit::Kind::Curve;
+  hit.curveIndex = s.curveIndex;
+  hit.curveParam = s.param;
+  hit.material = s.material;
+  hit.radius = static_cast<float>(s.radius);
+  // Caps continue the tube's across coordinate over the rim.
+  if (!s.overlay && s.tangent != Vec3(0.0)) hit.across = static_cast<float>(acrossOf(n, s.tangent, d));
 }
 
 void EmbreeTraceableScene::fillLineHit(const LineRecord& rec, const Vec3& pa, const Vec3& pb, double ra,

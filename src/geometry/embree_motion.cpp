@@ -60,7 +60,7 @@ void extendBy(Aabb& box, const std::vector<glm::vec4>& v) {
 
 }  // namespace
 
-Affine EmbreeTraceableScene::MovingPart::at(float time) const {
+Affine EmbreeTraceableScene::interpolatePoses(const std::vector<Affine>& poses, float time) {
   const int k = static_cast<int>(poses.size());
   if (k <= 1) return poses.front();
   // Embree's time-segment lookup: segment floor(t (K - 1)), fraction within it.
@@ -70,6 +70,17 @@ Affine EmbreeTraceableScene::MovingPart::at(float time) const {
   const Affine& a = poses[static_cast<std::size_t>(i)];
   const Affine& b = poses[static_cast<std::size_t>(i) + 1];
   return Affine{(1.0 - f) * a.linear + f * b.linear, (1.0 - f) * a.offset + f * b.offset};
+}
+
+Affine EmbreeTraceableScene::MovingPart::at(float time) const { return interpolatePoses(poses, time); }
+
+std::vector<Affine> EmbreeTraceableScene::posesFor(const MotionPath& motion, Interval shutter, const Aabb& localBox) {
+  const double size = 0.5 * glm::length(localBox.diagonal());
+  const int count = chooseTimeSteps(motion, shutter, localBox, kMotionTolerance * std::max(size, 1e-9),
+                                    RTC_MAX_TIME_STEP_COUNT);
+  std::vector<Affine> poses;
+  for (int k = 0; k < count; ++k) poses.push_back(motion.poseAt(timeStepTime(shutter, k, count)).affine());
+  return poses;
 }
 
 void EmbreeTraceableScene::splitMovingGeometry(const SceneDesc& desc) {
@@ -83,7 +94,10 @@ void EmbreeTraceableScene::splitMovingGeometry(const SceneDesc& desc) {
     m_moving.back()->owner = owner;
     return *m_moving.back();
   };
-  auto curveMoves = [&](std::uint32_t c) { return desc.curves[c].motion != nullptr; };
+  // Curves in a motion instance (embree_instances.cpp) are drawn as static ones there.
+  auto curveMoves = [&](std::uint32_t c) {
+    return desc.curves[c].motion != nullptr && m_curveInfo[c].instance < 0;
+  };
   auto objectMoves = [&](std::uint32_t o) { return desc.objects[o].motion != nullptr; };
 
   for (std::uint32_t c = 0; c < desc.curves.size(); ++c) {
@@ -209,12 +223,7 @@ void EmbreeTraceableScene::splitMovingGeometry(const SceneDesc& desc) {
       extendBy(box, p.mesh.vertices);
     }
     const MotionPath& motion = object ? *desc.objects[index].motion : *desc.curves[index].motion;
-    const double size = 0.5 * glm::length(box.diagonal());
-    const int count = chooseTimeSteps(motion, shutter, box, kMotionTolerance * std::max(size, 1e-9),
-                                      RTC_MAX_TIME_STEP_COUNT);
-    std::vector<Affine> poses;
-    for (int k = 0; k < count; ++k)
-      poses.push_back(motion.poseAt(timeStepTime(shutter, k, count)).affine());
+    const std::vector<Affine> poses = posesFor(motion, shutter, box);
     for (std::size_t pi : partIndices) {
       MovingPart& p = *m_moving[pi];
       p.poses = poses;
@@ -272,6 +281,7 @@ void EmbreeTraceableScene::commitMovingGeometries() {
     switch (p.kind) {
       case GeomKind::Curve:  // made by commitCurveGroups (embree_scene.cpp)
       case GeomKind::CurveGroup:
+      case GeomKind::Instance:
         continue;
       case GeomKind::AuxSpheres:
       case GeomKind::ObjectSpheres:
@@ -355,7 +365,8 @@ void EmbreeTraceableScene::fillMovingHit(const Ray& ray, const RTCRayHit& rh, co
   const std::uint32_t prim = rh.hit.primID;
   switch (p.kind) {
     case GeomKind::CurveGroup:
-      CT_CHECK(false && "curve groups hold static curves only");
+    case GeomKind::Instance:
+      CT_CHECK(false && "curve groups and instances have no moving part");
       return;
     case GeomKind::Curve: {
       // The one segment hit, with its control points where Embree had them at this time.

@@ -138,6 +138,7 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   addCurveSpheres(desc);
   addOverlays(desc);
   addObjects(desc);
+  gatherMotionInstances(desc);
   splitMovingGeometry(desc);
   for (std::size_t i = 0; i < m_curves.size(); ++i) {
     m_stats.curveSegments += m_curves[i].segmentCount();
@@ -145,12 +146,14 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   }
   commitGeometries();
   commitMovingGeometries();
+  commitMotionInstanceParts(desc);
   // The geometries hold everything hits need from here on (move-assigned temporaries: the
   // storage goes too, which `= {}` would keep).
   m_curves = std::vector<CurveBuffers>();
   m_drawn = std::vector<CurveBuffers>();
   const auto bvhStart = std::chrono::steady_clock::now();
   m_stats.lowerSeconds = std::chrono::duration<double>(bvhStart - start).count();
+  commitMotionInstances();  // their scenes' BVHs first: an instance needs a committed scene
   rtcCommitScene(m_scene.get());
   m_stats.bvhSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bvhStart).count();
   m_errors.throwIfError("building the BVH");
@@ -167,6 +170,8 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   for (const CurveGroup& g : m_groups) m_stats.bytes += g.drawn.bytes() + g.curveOf.size() * sizeof(std::uint32_t);
   for (const auto& p : m_moving) m_stats.bytes += p->curve.bytes();
   m_stats.bytes += m_auxVertices.size() * sizeof(glm::vec4) + m_aux.size() * sizeof(AuxSphere);
+  for (const auto& mi : m_instances)
+    m_stats.bytes += mi->auxVertices.size() * sizeof(glm::vec4) + mi->aux.size() * sizeof(AuxSphere);
   for (const LineSet* s : {&m_lines, &m_cones}) {
     m_stats.bytes += s->vertices.size() * sizeof(glm::vec4) + s->indices.size() * sizeof(std::uint32_t) +
                      s->flags.size() + s->records.size() * sizeof(LineRecord);
@@ -371,11 +376,14 @@ void EmbreeTraceableScene::addObjects(const SceneDesc& desc) {
   }
 }
 
-std::uint32_t EmbreeTraceableScene::attach(RTCGeometry g, GeomKind kind, std::uint32_t index) {
+std::uint32_t EmbreeTraceableScene::attach(RTCGeometry g, GeomKind kind, std::uint32_t index,
+                                           std::int32_t instance) {
   rtcCommitGeometry(g);
-  const auto id = static_cast<std::uint32_t>(m_geoms.size());
-  rtcAttachGeometryByID(m_scene.get(), g, id);
-  m_geoms.push_back({kind, index});
+  MotionInstance* mi = instance < 0 ? nullptr : m_instances[static_cast<std::size_t>(instance)].get();
+  std::vector<GeomInfo>& table = mi ? mi->geoms : m_geoms;
+  const auto id = static_cast<std::uint32_t>(table.size());
+  rtcAttachGeometryByID(mi ? mi->scene.get() : m_scene.get(), g, id);
+  table.push_back({kind, index});
   return id;
 }
 
@@ -387,7 +395,7 @@ void EmbreeTraceableScene::commitGeometries() {
     GeometryRef g(rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_SPHERE_POINT));
     rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, m_auxVertices.data(), 0,
                                vec4Size, m_auxVertices.size());
-    rtcSetGeometryUserData(g.get(), this);
+    rtcSetGeometryUserData(g.get(), &m_aux);
     rtcSetGeometryIntersectFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
     rtcSetGeometryOccludedFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
     attach(g.get(), GeomKind::AuxSpheres, 0);
@@ -453,8 +461,9 @@ void EmbreeTraceableScene::commitCurveGroups() {
   };
   // Static curves are appended to their group in curve order, so the buffers (and the
   // image) do not depend on the thread count; a moving curve keeps a geometry of its own,
-  // since Embree's time steps belong to a whole geometry.
-  std::map<std::tuple<CurveBasis, CurveStyle, int>, std::size_t> groupOf;
+  // since Embree's time steps belong to a whole geometry, unless it shares its motion with
+  // others: those are grouped as static curves are, per motion instance.
+  std::map<std::tuple<std::int32_t, CurveBasis, CurveStyle, int>, std::size_t> groupOf;
   // Where each static curve goes: its group and its first vertex and segment there.
   struct Slot {
     bool used = false;
@@ -486,9 +495,10 @@ void EmbreeTraceableScene::commitCurveGroups() {
       m_errors.throwIfError("creating a moving curve geometry");
       continue;
     }
-    const auto [it, fresh] = groupOf.try_emplace({b.basis, b.style, rate}, m_groups.size());
+    const auto [it, fresh] = groupOf.try_emplace({info.instance, b.basis, b.style, rate}, m_groups.size());
     if (fresh) {
       CurveGroup& g = m_groups.emplace_back();
+      g.instance = info.instance;
       g.drawn.basis = b.basis;
       g.drawn.style = b.style;
       g.drawn.minRadius = b.minRadius;
@@ -543,17 +553,19 @@ void EmbreeTraceableScene::commitCurveGroups() {
     if (group.drawn.style == CurveStyle::Flat) {
       rtcSetGeometryTessellationRate(g.get(), static_cast<float>(group.tessellationRate));
     }
-    attach(g.get(), GeomKind::CurveGroup, static_cast<std::uint32_t>(gi));
+    attach(g.get(), GeomKind::CurveGroup, static_cast<std::uint32_t>(gi), group.instance);
     m_errors.throwIfError("creating a curve geometry");
   }
 }
 
 void EmbreeTraceableScene::auxSphereFilter(const RTCFilterFunctionNArguments* args) {
-  const auto* self = static_cast<const EmbreeTraceableScene*>(args->geometryUserPtr);
+  // In a motion instance's scene Embree passes the ray in that scene's (local) frame, the
+  // frame of the spheres.
+  const auto& spheres = *static_cast<const std::vector<AuxSphere>*>(args->geometryUserPtr);
   const unsigned n = args->N;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
-    const AuxSphere& s = self->m_aux[RTCHitN_primID(args->hit, n, i)];
+    const AuxSphere& s = spheres[RTCHitN_primID(args->hit, n, i)];
     if (s.axis == Vec3(0.0)) continue;
     const Vec3 o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i));
     const Vec3 d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));

@@ -1,7 +1,9 @@
 #pragma once
 // TraceableScene on Embree 3.13: the static curves merged into one curve geometry
 // per Embree curve type (basis, cross-section and, for flat curves, tessellation
-// rate), one geometry per moving curve, one sphere geometry for all end
+// rate), one geometry per moving curve, except that curves sharing one motion (a
+// model's strands) are drawn like static ones in a scene of their own that one
+// motion-blurred Embree instance moves, one sphere geometry for all end
 // caps, kink joints and overlay points, one round-linear geometry for all
 // control polygons and arrow shafts, one cone geometry for all arrow heads,
 // one sphere and one quad geometry for the objects and one triangle geometry
@@ -21,6 +23,8 @@
 
 namespace ct {
 
+class MotionPath;
+
 class EmbreeTraceableScene final : public TraceableScene {
  public:
   /// Throws std::invalid_argument for bad scene input (naming the curve or object)
@@ -39,14 +43,17 @@ class EmbreeTraceableScene final : public TraceableScene {
 
   /// The flat-curve tessellation rate chosen for a curve (0 unless its style is Flat).
   int tessellationRate(std::size_t curve) const { return m_curveInfo.at(curve).tessellationRate; }
-  /// Embree geometries holding curves: one per curve type of the static curves, plus one per moving curve.
+  /// Embree geometries holding curves: one per curve type of the static curves and of each
+  /// motion instance, plus one per moving curve that has its motion to itself.
   std::size_t curveGeometryCount() const { return m_groups.size() + m_movingCurveCount; }
+  /// Embree instances moving curves that share a motion (embree_instances.cpp).
+  std::size_t motionInstanceCount() const { return m_instances.size(); }
 
  private:
-  enum class GeomKind : std::uint8_t { Curve, CurveGroup, AuxSpheres, OverlayLines, OverlayCones, ObjectSpheres, Quads, Mesh };
+  enum class GeomKind : std::uint8_t { Curve, CurveGroup, AuxSpheres, OverlayLines, OverlayCones, ObjectSpheres, Quads, Mesh, Instance };
   struct GeomInfo {
     GeomKind kind;
-    std::uint32_t index;  ///< curve index (Curve), group index (CurveGroup) or mesh index (Mesh)
+    std::uint32_t index;  ///< curve index (Curve), group index (CurveGroup), mesh index (Mesh) or instance index (Instance)
     std::int32_t part = -1;  ///< index into m_moving for geometry that moves (embree_motion.cpp)
   };
   struct CurveInfo {
@@ -54,6 +61,7 @@ class EmbreeTraceableScene final : public TraceableScene {
     int tessellationRate = 0;
     int drawnRate = 0;  ///< flat: the rate for the split buffers (m_drawn)
     std::int32_t moving = -1;  ///< index into m_moving of the curve geometry's part, -1 = static
+    std::int32_t instance = -1;  ///< index into m_instances when it moves with others, else -1
   };
   /// A sphere belonging to a curve: end cap (a hemisphere facing `axis`), kink
   /// joint or overlay point (full spheres, axis = 0).
@@ -73,6 +81,7 @@ class EmbreeTraceableScene final : public TraceableScene {
     CurveBuffers drawn;                  ///< the traced segments of all its curves, indices rebased
     std::vector<std::uint32_t> curveOf;  ///< per segment: index into SceneDesc::curves
     int tessellationRate = 0;            ///< flat curves: the rate all of them asked for
+    std::int32_t instance = -1;          ///< the motion instance whose scene holds it; -1: the top-level scene
   };
   /// One linear segment of an overlay tube or cone.
   struct LineRecord {
@@ -108,7 +117,9 @@ class EmbreeTraceableScene final : public TraceableScene {
   void commitCurveGroups();
   /// body(i) for i in [0, n) on the build's threads (in order on one thread).
   void parallelFor(std::size_t n, const std::function<void(std::size_t)>& body) const;
-  std::uint32_t attach(RTCGeometry g, GeomKind kind, std::uint32_t index);
+  /// Commits g and attaches it to the top-level scene, or to motion instance `instance`'s.
+  std::uint32_t attach(RTCGeometry g, GeomKind kind, std::uint32_t index, std::int32_t instance = -1);
+  /// Keeps the outer half of end caps only; the geometry's user data is its std::vector<AuxSphere>.
   static void auxSphereFilter(const RTCFilterFunctionNArguments* args);
 
   // Motion blur (embree_motion.cpp): the geometry of curves and objects with a motion is
@@ -131,6 +142,11 @@ class EmbreeTraceableScene final : public TraceableScene {
     /// The affine map Embree's linear interpolation of the step buffers amounts to at ray time.
     Affine at(float time) const;
   };
+  /// The interpolated pose at ray time `time` in [0, 1] of K poses at evenly spaced times,
+  /// as Embree interpolates time steps (vertex buffers or instance matrices) linearly.
+  static Affine interpolatePoses(const std::vector<Affine>& poses, float time);
+  /// The poses at the time steps chooseTimeSteps picks for what `localBox` holds.
+  static std::vector<Affine> posesFor(const MotionPath& motion, Interval shutter, const Aabb& localBox);
   void splitMovingGeometry(const SceneDesc& desc);
   void bindMovingCurve(RTCGeometry g, std::size_t curve);
   void commitMovingGeometries();
@@ -138,11 +154,31 @@ class EmbreeTraceableScene final : public TraceableScene {
                      SurfaceHit& hit) const;
   static void movingAuxFilter(const RTCFilterFunctionNArguments* args);
 
+  // Shared motion (embree_instances.cpp). Moving curves that share one MotionPath (the
+  // strands of a curve file entry with a motion) are lowered, split and merged as static
+  // curves are, but into a scene of their own in the motion's local frame, which one Embree
+  // instance with K time-step transforms moves. Per-curve motion geometries would hold K
+  // copies of every vertex and make Embree build a motion-blur BVH over them: 20000 strands
+  // of 10 segments took 19.6 s to build against 5.8 s static (docs/performance.md).
+  struct MotionInstance {
+    SceneRef scene;                       ///< the member curves in the motion's local frame
+    std::vector<GeomInfo> geoms;          ///< indexed by geomID within `scene`
+    std::vector<AuxSphere> aux;           ///< the members' end caps and kink joints
+    std::vector<glm::vec4> auxVertices;
+    std::vector<std::uint32_t> curves;    ///< member curve indices, increasing
+    std::vector<Affine> poses;            ///< K >= 1 transforms, as MovingPart::poses
+  };
+  void gatherMotionInstances(const SceneDesc& desc);
+  void commitMotionInstanceParts(const SceneDesc& desc);
+  void commitMotionInstances();
+  void fillInstanceHit(const Ray& ray, const RTCRayHit& rh, SurfaceHit& hit) const;
+
   // Hits (embree_hits.cpp).
   void fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceHit& hit) const;
   void fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim, double u, const Vec3& x,
                     const Vec3& d, const Vec3& ng, SurfaceHit& hit) const;
   /// An overlay line or cone from pa to pb (radii ra, rb; world space) hit at x, local u.
+  static void fillAuxSphereHit(const AuxSphere& s, const Vec3& x, const Vec3& d, const Vec3& ng, SurfaceHit& hit);
   static void fillLineHit(const LineRecord& rec, const Vec3& pa, const Vec3& pb, double ra, double rb,
                           double u, const Vec3& x, const Vec3& d, const Vec3& ng, SurfaceHit& hit);
 
@@ -174,6 +210,7 @@ class EmbreeTraceableScene final : public TraceableScene {
   std::vector<ObjectPrim> m_quadPrims;
   std::vector<MeshData> m_meshes;
   std::vector<std::unique_ptr<MovingPart>> m_moving;  ///< stable addresses: filter user data
+  std::vector<std::unique_ptr<MotionInstance>> m_instances;  ///< stable addresses: filter user data
 
   Aabb m_bounds;
   float m_sceneScale = 0.0f;

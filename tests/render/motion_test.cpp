@@ -7,6 +7,7 @@
 #include "curves/piecewise_bezier_curve.h"
 #include "curves/splines.h"
 #include "curves/trajectories.h"
+#include "geometry/embree_scene.h"
 #include "render/camera.h"
 #include "scene/scene_time.h"
 
@@ -257,11 +258,19 @@ TEST(Animation, CameraOnAPathMatchesAStaticCameraAtThatPoint) {
   EXPECT_NEAR(glm::dot(cam.forward(), expected), 1.0, 1e-12);
 }
 
+std::size_t motionInstances(const TraceableScene& scene) {
+  const auto* embree = dynamic_cast<const EmbreeTraceableScene*>(&scene);
+  return embree ? embree->motionInstanceCount() : 0;
+}
+
 TEST(MotionBlur, EveryCurveShapeHitsLikeTheStaticCurveShifted) {
   // A curve translated by (1.5 t, 0.5 t, 0) over the shutter: a ray at time t through a point
   // shifted by that amount hits the same curve parameter, with the same normal, at the shifted
   // position, as a ray through the original point hits the static curve (any shape and basis).
+  // Both ways of moving curves: a motion of its own (per-vertex time steps), and one shared
+  // with a second curve, far outside the rays (one Embree instance moving both).
   const Vec3 shift{1.5, 0.5, 0.0};
+  for (const bool shared : {false, true}) {
   struct Shape {
     CurveDesc::Shape shape;
     bool hermite;
@@ -285,7 +294,12 @@ TEST(MotionBlur, EveryCurveShapeHitsLikeTheStaticCurveShifted) {
     moving.camera.shutter = {0.0, 1.0};
     moving.curves[0].motion =
         motionAlong(makeLinearSpline({Vec3(0.0), shift}, {0.0, 1.0}), {0.0, 1.0});
+    if (shared) {
+      test::addCurve(moving, makeLinearSpline({{-1, 20, 0}, {1, 20, 0}}, {0.0, 1.0}), 0.1, sh.shape);
+      moving.curves[1].motion = moving.curves[0].motion;
+    }
     const auto a = test::build(fixed), b = test::build(moving);
+    EXPECT_EQ(motionInstances(*b), shared ? 1u : 0u);
     int hits = 0;
     for (double px = -0.887; px <= 0.9; px += 0.15) {
       for (double py = -0.487; py <= 0.5; py += 0.05) {  // off the exact tangencies of the grid
@@ -310,9 +324,84 @@ TEST(MotionBlur, EveryCurveShapeHitsLikeTheStaticCurveShifted) {
         EXPECT_NEAR(h1.curveParam, h0.curveParam, 2e-4) << "shape " << static_cast<int>(sh.shape);
         EXPECT_NEAR(glm::dot(Vec3(h1.geometricNormal), Vec3(h0.geometricNormal)), 1.0, 1e-4);
         EXPECT_LT(glm::length(Vec3(h1.position) - (Vec3(h0.position) + t * shift)), 1e-4);
+        EXPECT_EQ(h1.curveIndex, 0u);
       }
     }
-    EXPECT_GT(hits, 20) << "shape " << static_cast<int>(sh.shape);
+    EXPECT_GT(hits, 20) << "shape " << static_cast<int>(sh.shape) << " shared " << shared;
+  }
+  }
+}
+
+TEST(MotionBlur, SharedTurningMotionHitsTheCurvesAtTheirExactPose) {
+  // Two rods (radius r) thrown together, turning with the velocity: one instance moves both.
+  // A ray at time t aimed at a point of rod 0 placed by the exact pose must hit rod 0 where
+  // the exact pose puts its surface, within the time-step tolerance (1 % of the pair's half
+  // diagonal, about 0.006 here), with the normal pointing away from the axis. Rays past the
+  // rod's end hit its end cap, a hemisphere the cap filter must test in the local frame.
+  constexpr double r = 0.05;
+  SceneDesc s = orthoScene(8, 8, 4.0, 1);
+  s.camera.shutter = {0.0, 1.0};
+  test::addCurve(s, test::straightLineX(0.5), r);
+  test::addCurve(s, makeBezier({{-0.5, 0.3, 0}, {-0.2, 0.3, 0}, {0.2, 0.3, 0}, {0.5, 0.3, 0}}), r);
+  const auto motion = motionAlong(makeBallistic({-1, -0.5, 0}, {2, 4, 0}, {0, -9.81, 0}, 1.0), {0.0, 1.0},
+                                  MotionOrient::Velocity);
+  s.curves[0].motion = s.curves[1].motion = motion;
+  const auto scene = test::build(s);
+  ASSERT_EQ(motionInstances(*scene), 1u);
+  const auto* embree = dynamic_cast<const EmbreeTraceableScene*>(scene.get());
+  EXPECT_EQ(embree->curveGeometryCount(), 1u);  // both rods in one merged geometry
+  constexpr double tol = 0.008;
+  int tube = 0, caps = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double t = (k + 0.5) / 40.0;
+    const Pose pose = motion->poseAt(t);
+    const glm::dmat3 toLocal = glm::transpose(pose.rotation);
+    for (const double x : {-0.4, -0.15, 0.1, 0.35, 0.5 + 0.4 * r}) {
+      for (const double y : {-0.5 * r, 0.0, 0.4 * r}) {
+        const Vec3 aim = pose.apply(Vec3(x, y, 0.0));
+        Ray ray;
+        ray.origin = Vec3f(aim + Vec3(0, 0, 5));
+        ray.direction = Vec3f(0, 0, -1);
+        ray.time = static_cast<float>(t);
+        SurfaceHit h;
+        ASSERT_TRUE(scene->intersect(ray, h)) << "t " << t << " x " << x << " y " << y;
+        EXPECT_EQ(h.curveIndex, 0u);
+        const Vec3 local = toLocal * (Vec3(h.position) - pose.position);
+        const Vec3 localNormal = toLocal * Vec3(h.geometricNormal);
+        if (x > 0.5) {  // past the end: the cap, a hemisphere around the end point
+          ++caps;
+          EXPECT_NEAR(glm::length(local - Vec3(0.5, 0, 0)), r, tol);
+          EXPECT_GT(local.x, 0.5 - tol);
+          EXPECT_NEAR(h.curveParam, 1.0, 1e-9);
+          EXPECT_GT(glm::dot(localNormal, glm::normalize(local - Vec3(0.5, 0, 0))), 0.98);
+          continue;
+        }
+        ++tube;
+        const Vec3 radial(0.0, local.y, local.z);
+        EXPECT_NEAR(glm::length(radial), r, tol) << "t " << t << " x " << x;
+        EXPECT_NEAR(h.curveParam, local.x + 0.5, tol);
+        EXPECT_NEAR(local.x, x, tol + 1e-3);
+        EXPECT_GT(glm::dot(localNormal, glm::normalize(radial)), 0.98);
+      }
+    }
+  }
+  EXPECT_EQ(tube, 40 * 4 * 3);
+  EXPECT_EQ(caps, 40 * 3);
+  // From inside rod 0 near its end, along its axis towards the start: the near cap's inner
+  // half is no surface (the filter, given the ray in the local frame, drops it), so the ray
+  // leaves through the far cap, at local x = -0.5 - r.
+  for (int k = 0; k < 10; ++k) {
+    const double t = (k + 0.25) / 10.0;
+    const Pose pose = motion->poseAt(t);
+    Ray ray;
+    ray.origin = Vec3f(pose.apply(Vec3(0.5 - 0.3 * r, 0.0, 0.0)));
+    ray.direction = Vec3f(pose.rotation * Vec3(-1, 0, 0));
+    ray.time = static_cast<float>(t);
+    SurfaceHit h;
+    ASSERT_TRUE(scene->intersect(ray, h)) << t;
+    EXPECT_NEAR(h.curveParam, 0.0, 1e-9) << t;
+    const Vec3 local = glm::transpose(pose.rotation) * (Vec3(h.position) - pose.position);
+    EXPECT_NEAR(local.x, -0.5 - r, tol) << t;
   }
 }
 
@@ -325,12 +414,20 @@ TEST(MotionBlur, DeterministicAcrossThreadCountsAndTiles) {
   test::addCurve(s, makeLinearSpline({{-0.5, 0, 0}, {0.5, 0, 0}}, {0.0, 1.0}), 0.05);
   s.curves[0].motion = motionAlong(makeBallistic({-2, -0.5, 0}, {4, 4, 0}, {0, -9.81, 0}, 1.0),
                                    {0.0, 1.0}, MotionOrient::Velocity);
-  const auto scene = test::build(s);
-  RenderOptions one, many;
-  one.threads = 1;
-  many.threads = 2;
-  many.tileSize = 7;
-  EXPECT_TRUE(sameFilm(renderScene(s, *scene, one).film, renderScene(s, *scene, many).film));
+  // A motion of its own, then shared with a second curve (one instance moves both).
+  for (const bool shared : {false, true}) {
+    if (shared) {
+      test::addCurve(s, makeLinearSpline({{-0.5, 0.2, 0}, {0.5, 0.3, 0}}, {0.0, 1.0}), 0.05);
+      s.curves[1].motion = s.curves[0].motion;
+    }
+    const auto scene = test::build(s);
+    EXPECT_EQ(motionInstances(*scene), shared ? 1u : 0u);
+    RenderOptions one, many;
+    one.threads = 1;
+    many.threads = 2;
+    many.tileSize = 7;
+    EXPECT_TRUE(sameFilm(renderScene(s, *scene, one).film, renderScene(s, *scene, many).film)) << shared;
+  }
 }
 
 }  // namespace
