@@ -3,6 +3,7 @@
 // curves (build) or rays (trace).
 
 #include "curves/bspline_curve.h"
+#include "curves/catmull_rom.h"
 #include "geometry/traceable_scene.h"
 
 #include <benchmark/benchmark.h>
@@ -71,6 +72,64 @@ void BM_TraceRoundStrands(benchmark::State& state) { traceField(state, CurveDesc
 void BM_TraceFlatStrands(benchmark::State& state) { traceField(state, CurveDesc::Shape::Flat); }
 BENCHMARK(BM_TraceRoundStrands);
 BENCHMARK(BM_TraceFlatStrands);
+
+// Moving strands: the field swept along a curved path (9 time steps) during the shutter,
+// static, with one motion shared by every strand (a curve file entry with a motion: one
+// Embree instance), or with a motion of its own per strand (per-vertex time steps).
+enum class Motion { None, Shared, PerCurve };
+
+std::shared_ptr<const MotionPath> sweep() {
+  std::shared_ptr<const Curve> path =
+      makeCatmullRom({{-0.3, 0.0, 0.0}, {0.0, 0.1, 0.0}, {0.3, 0.0, 0.0}, {0.5, -0.2, 0.0}});
+  MotionSpec spec;
+  spec.range = path->domain();
+  spec.time = {0.0, 1.0};
+  return std::make_shared<const MotionPath>(path, spec);
+}
+
+SceneDesc movingField(int n, Motion motion) {
+  SceneDesc desc = strandField(n, CurveDesc::Shape::Round);
+  if (motion == Motion::None) return desc;
+  desc.camera.shutter = {0.0, 1.0};
+  const auto shared = sweep();
+  for (CurveDesc& c : desc.curves) c.motion = motion == Motion::Shared ? shared : sweep();
+  return desc;
+}
+
+void BM_BuildMovingStrands(benchmark::State& state) {
+  const SceneDesc desc = movingField(static_cast<int>(state.range(1)), static_cast<Motion>(state.range(0)));
+  for (auto _ : state) {
+    auto scene = TraceableScene::build(desc, {}, {});
+    benchmark::DoNotOptimize(scene.get());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(1));
+}
+// Args: {motion (0 none, 1 shared, 2 per curve), strands}.
+BENCHMARK(BM_BuildMovingStrands)
+    ->Args({0, 10000})->Args({1, 10000})->Args({2, 10000})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_TraceMovingStrands(benchmark::State& state) {
+  const SceneDesc desc = movingField(10000, static_cast<Motion>(state.range(0)));
+  auto scene = TraceableScene::build(desc, {}, {});
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<Ray> rays(1 << 16);
+  for (Ray& r : rays) {
+    r.origin = Vec3f(1.2f * u(rng), 0.25f + 0.2f * u(rng), 3.0f);
+    r.direction = Vec3f(0.1f * u(rng), 0.1f * u(rng), -1.0f);
+    r.time = 0.5f + 0.5f * u(rng);
+  }
+  std::size_t hits = 0, i = 0;
+  for (auto _ : state) {
+    SurfaceHit hit;
+    hits += scene->intersect(rays[i++ & (rays.size() - 1)], hit) ? 1 : 0;
+  }
+  benchmark::DoNotOptimize(hits);
+  state.SetItemsProcessed(state.iterations());
+  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_TraceMovingStrands)->Arg(0)->Arg(1)->Arg(2);
 
 }  // namespace
 }  // namespace ct

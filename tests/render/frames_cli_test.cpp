@@ -1,6 +1,7 @@
 // `curvetrace render --frames`: the files a sequence writes, and that each frame
 // equals a single render of that frame.
 #include "image/image_io.h"
+#include "support/shell_run.h"
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <string>
 
@@ -43,10 +45,22 @@ std::string writeScene(const fs::path& dir) {
   return p.string();
 }
 
+/// curvetrace's exit status (-1: killed by a signal). When it is not 0 its stderr is
+/// printed, so that a failure seen only in CI says what curvetrace said.
 int run(const std::string& args) {
-  const std::string cmd = std::string(CT_CURVETRACE_EXE) + " " + args + " 2>/dev/null >/dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  // Where runShell keeps the output while the command runs; removed when the process ends.
+  struct Scratch {
+    fs::path dir = fs::temp_directory_path() / ("ct-frames-cli-" + std::to_string(::getpid()));
+    Scratch() { fs::create_directories(dir); }
+    ~Scratch() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  };
+  static const Scratch scratch;
+  const test::ShellResult r = test::runShell(std::string(CT_CURVETRACE_EXE) + " " + args, scratch.dir);
+  if (r.status != 0) std::cerr << "curvetrace " << args << ": exit " << r.status << ", stderr:\n" << r.err;
+  return r.status;
 }
 
 std::set<std::string> filesIn(const fs::path& dir) {
