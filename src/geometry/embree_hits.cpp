@@ -120,14 +120,14 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
   hit.geomID = rh.hit.geomID;
   hit.primID = rh.hit.primID;
   hit.time = ray.time;
-  const Vec3 o(ray.origin), d(ray.direction);
-  const Vec3 x = o + static_cast<double>(rh.ray.tfar) * d;
-  const Vec3 dn = safeNormalize(d, Vec3(0, 0, 1));
-  const Vec3 ngEmbree = safeNormalize(Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), -dn);
   if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {  // shared motion (embree_instances.cpp)
     fillInstanceHit(ray, rh, hit);
     return;
   }
+  const Vec3 o(ray.origin), d(ray.direction);
+  const Vec3 x = o + static_cast<double>(rh.ray.tfar) * d;
+  const Vec3 dn = safeNormalize(d, Vec3(0, 0, 1));
+  const Vec3 ngEmbree = safeNormalize(Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), -dn);
   const GeomInfo& g = m_geoms[rh.hit.geomID];
   const std::uint32_t prim = rh.hit.primID;
   if (g.part >= 0) {  // moving geometry: reconstructed at the ray's time (embree_motion.cpp)

@@ -168,7 +168,12 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
 
   m_stats.isa = detectIsa(m_device.get());
   for (const CurveGroup& g : m_groups) m_stats.bytes += g.drawn.bytes() + g.curveOf.size() * sizeof(std::uint32_t);
-  for (const auto& p : m_moving) m_stats.bytes += p->curve.bytes();
+  for (const auto& p : m_moving) {
+    m_stats.bytes += p->curve.bytes();
+    for (const auto* steps : {&p->stepVertices, &p->stepTangents, &p->stepNormals}) {
+      for (const std::vector<glm::vec4>& v : *steps) m_stats.bytes += v.size() * sizeof(glm::vec4);
+    }
+  }
   m_stats.bytes += m_auxVertices.size() * sizeof(glm::vec4) + m_aux.size() * sizeof(AuxSphere);
   for (const auto& mi : m_instances)
     m_stats.bytes += mi->auxVertices.size() * sizeof(glm::vec4) + mi->aux.size() * sizeof(AuxSphere);

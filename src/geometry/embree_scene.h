@@ -158,8 +158,8 @@ class EmbreeTraceableScene final : public TraceableScene {
   // strands of a curve file entry with a motion) are lowered, split and merged as static
   // curves are, but into a scene of their own in the motion's local frame, which one Embree
   // instance with K time-step transforms moves. Per-curve motion geometries would hold K
-  // copies of every vertex and make Embree build a motion-blur BVH over them: 20000 strands
-  // of 10 segments took 19.6 s to build against 5.8 s static (docs/performance.md).
+  // copies of every vertex and make Embree build a motion-blur BVH over them: 10^4 strands
+  // built 18x slower and traced 3x slower that way (geometry_bench, docs/performance.md).
   struct MotionInstance {
     SceneRef scene;                       ///< the member curves in the motion's local frame
     std::vector<GeomInfo> geoms;          ///< indexed by geomID within `scene`
