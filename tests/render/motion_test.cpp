@@ -405,6 +405,51 @@ TEST(MotionBlur, SharedTurningMotionHitsTheCurvesAtTheirExactPose) {
   }
 }
 
+TEST(MotionBlur, SharedMotionWithAZeroShutterAndInPacketsHitsAtTheFramePose) {
+  // Frame 6 at 12 fps is t = 0.5 and the shutter is closed: the instance has one transform,
+  // the pose at 0.5. Rays aimed at points of the rods placed by that pose hit there, the same
+  // one by one (rtcIntersect1) and in coherent packets of 16 (rtcIntersect16).
+  constexpr double r = 0.05;
+  SceneDesc s = orthoScene(8, 8, 4.0, 1);
+  s.animation = {12.0, 6.0};
+  test::addCurve(s, test::straightLineX(0.5), r);
+  test::addCurve(s, makeBezier({{-0.5, 0.3, 0}, {-0.2, 0.3, 0}, {0.2, 0.3, 0}, {0.5, 0.3, 0}}), r);
+  const auto motion = motionAlong(makeBallistic({-1, -0.5, 0}, {2, 4, 0}, {0, -9.81, 0}, 1.0), {0.0, 1.0},
+                                  MotionOrient::Velocity);
+  s.curves[0].motion = s.curves[1].motion = motion;
+  const auto scene = test::build(s);
+  ASSERT_EQ(motionInstances(*scene), 1u);
+  const Pose pose = motion->poseAt(0.5);
+  std::vector<Ray> rays;
+  std::vector<std::uint32_t> curveOf;
+  for (int c = 0; c < 2; ++c) {
+    for (int k = 0; k < 21; ++k) {
+      const double x = -0.45 + 0.045 * k, y = 0.3 * c + 0.3 * r * std::sin(k);
+      Ray ray;
+      ray.origin = Vec3f(pose.apply(Vec3(x, y, 0.0)) + Vec3(0, 0, 5));
+      ray.direction = Vec3f(0, 0, -1);
+      rays.push_back(ray);
+      curveOf.push_back(static_cast<std::uint32_t>(c));
+    }
+  }
+  std::vector<SurfaceHit> packed(rays.size());
+  std::unique_ptr<bool[]> found(new bool[rays.size()]);
+  scene->intersectCoherent(rays.data(), static_cast<int>(rays.size()), packed.data(), found.get());
+  const glm::dmat3 toLocal = glm::transpose(pose.rotation);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    SurfaceHit h;
+    ASSERT_TRUE(scene->intersect(rays[i], h)) << i;
+    ASSERT_TRUE(found[i]) << i;
+    EXPECT_EQ(h.curveIndex, curveOf[i]);
+    EXPECT_EQ(packed[i].curveIndex, curveOf[i]);
+    EXPECT_NEAR(packed[i].curveParam, h.curveParam, 1e-5);
+    EXPECT_LT(glm::length(Vec3(packed[i].position) - Vec3(h.position)), 1e-5);
+    const Vec3 local = toLocal * (Vec3(h.position) - pose.position);
+    EXPECT_NEAR(std::hypot(local.y - 0.3 * curveOf[i], local.z), r, 1e-4) << i;
+    EXPECT_GT(local.z, 0.0);  // the side facing the camera
+  }
+}
+
 TEST(MotionBlur, DeterministicAcrossThreadCountsAndTiles) {
   SceneDesc s = linearStreakScene(8);
   s.integrator.type = IntegratorDesc::Type::Path;
