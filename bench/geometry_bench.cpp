@@ -48,15 +48,17 @@ void BM_BuildFlatStrands(benchmark::State& state) { buildField(state, CurveDesc:
 BENCHMARK(BM_BuildRoundStrands)->Args({10000, 1})->Args({10000, 0})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildFlatStrands)->Args({10000, 0})->Unit(benchmark::kMillisecond);
 
-void traceField(benchmark::State& state, CurveDesc::Shape shape) {
-  const SceneDesc desc = strandField(10000, shape);
+/// Rays from in front of the field, at random times of the shutter (their own generator:
+/// the origins and directions stay those of the static benchmarks before times existed).
+void traceRays(benchmark::State& state, const SceneDesc& desc) {
   auto scene = TraceableScene::build(desc, {}, {});
-  std::mt19937 rng(2);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::mt19937 rng(2), timeRng(3);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), unit(0.0f, 1.0f);
   std::vector<Ray> rays(1 << 16);
   for (Ray& r : rays) {
     r.origin = Vec3f(1.2f * u(rng), 0.25f + 0.2f * u(rng), 3.0f);
     r.direction = Vec3f(0.1f * u(rng), 0.1f * u(rng), -1.0f);
+    r.time = unit(timeRng);
   }
   std::size_t hits = 0, i = 0;
   for (auto _ : state) {
@@ -67,6 +69,8 @@ void traceField(benchmark::State& state, CurveDesc::Shape shape) {
   state.SetItemsProcessed(state.iterations());
   state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
 }
+
+void traceField(benchmark::State& state, CurveDesc::Shape shape) { traceRays(state, strandField(10000, shape)); }
 
 void BM_TraceRoundStrands(benchmark::State& state) { traceField(state, CurveDesc::Shape::Round); }
 void BM_TraceFlatStrands(benchmark::State& state) { traceField(state, CurveDesc::Shape::Flat); }
@@ -110,24 +114,7 @@ BENCHMARK(BM_BuildMovingStrands)
     ->Unit(benchmark::kMillisecond);
 
 void BM_TraceMovingStrands(benchmark::State& state) {
-  const SceneDesc desc = movingField(10000, static_cast<Motion>(state.range(0)));
-  auto scene = TraceableScene::build(desc, {}, {});
-  std::mt19937 rng(2);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  std::vector<Ray> rays(1 << 16);
-  for (Ray& r : rays) {
-    r.origin = Vec3f(1.2f * u(rng), 0.25f + 0.2f * u(rng), 3.0f);
-    r.direction = Vec3f(0.1f * u(rng), 0.1f * u(rng), -1.0f);
-    r.time = 0.5f + 0.5f * u(rng);
-  }
-  std::size_t hits = 0, i = 0;
-  for (auto _ : state) {
-    SurfaceHit hit;
-    hits += scene->intersect(rays[i++ & (rays.size() - 1)], hit) ? 1 : 0;
-  }
-  benchmark::DoNotOptimize(hits);
-  state.SetItemsProcessed(state.iterations());
-  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+  traceRays(state, movingField(10000, static_cast<Motion>(state.range(0))));
 }
 BENCHMARK(BM_TraceMovingStrands)->Arg(0)->Arg(1)->Arg(2);
 

@@ -271,65 +271,78 @@ TEST(MotionBlur, EveryCurveShapeHitsLikeTheStaticCurveShifted) {
   // with a second curve, far outside the rays (one Embree instance moving both).
   const Vec3 shift{1.5, 0.5, 0.0};
   for (const bool shared : {false, true}) {
-  struct Shape {
-    CurveDesc::Shape shape;
-    bool hermite;
-  };
-  for (const Shape sh :
-       {Shape{CurveDesc::Shape::Round, false}, Shape{CurveDesc::Shape::Flat, false},
-        Shape{CurveDesc::Shape::Ribbon, false}, Shape{CurveDesc::Shape::Polyline, false},
-        Shape{CurveDesc::Shape::Round, true}}) {
-    auto curve = [&]() -> std::unique_ptr<Curve> {
-      if (sh.hermite) return makeHermite({-1, 0, 0}, {1, 0.2, 0}, {1, 2, 0}, {1, -2, 0});
-      return makeLinearSpline({{-1, 0, 0}, {0, 0.4, 0}, {1, 0, 0}}, {0.0, 0.5, 1.0});
+    struct Shape {
+      CurveDesc::Shape shape;
+      bool hermite;
     };
-    SceneDesc fixed = orthoScene(32, 32, 4.0, 1);
-    test::addCurve(fixed, curve(), 0.1, sh.shape);
-    if (!sh.hermite && sh.shape != CurveDesc::Shape::Polyline) {
-      // A smooth curve for the cubic shapes.
-      fixed.curves[0].curve = makeBezier({{-1, 0, 0}, {-0.3, 0.8, 0}, {0.3, -0.8, 0}, {1, 0, 0}});
-    }
-    SceneDesc moving = orthoScene(32, 32, 4.0, 1);
-    test::addCurve(moving, fixed.curves[0].curve->clone(), 0.1, sh.shape);
-    moving.camera.shutter = {0.0, 1.0};
-    moving.curves[0].motion =
-        motionAlong(makeLinearSpline({Vec3(0.0), shift}, {0.0, 1.0}), {0.0, 1.0});
-    if (shared) {
-      test::addCurve(moving, makeLinearSpline({{-1, 20, 0}, {1, 20, 0}}, {0.0, 1.0}), 0.1, sh.shape);
-      moving.curves[1].motion = moving.curves[0].motion;
-    }
-    const auto a = test::build(fixed), b = test::build(moving);
-    EXPECT_EQ(motionInstances(*b), shared ? 1u : 0u);
-    int hits = 0;
-    for (double px = -0.887; px <= 0.9; px += 0.15) {
-      for (double py = -0.487; py <= 0.5; py += 0.05) {  // off the exact tangencies of the grid
-        const double t = 0.3 + 0.5 * std::abs(px);
-        Ray r0;
-        r0.origin = Vec3f(Vec3(px, py, 5.0));
-        r0.direction = Vec3f(0, 0, -1);
-        Ray r1 = r0;
-        r1.origin = Vec3f(Vec3(px, py, 5.0) + t * shift);
-        r1.time = static_cast<float>(t);
-        SurfaceHit h0, h1;
-        const bool f0 = a->intersect(r0, h0), f1 = b->intersect(r1, h1);
-        if (f0 != f1) {
-          // Grazing the silhouette: float rounding of the moved control points may tip it.
-          EXPECT_GT(std::abs(f0 ? h0.across : h1.across), 0.9f)
-              << "shape " << static_cast<int>(sh.shape) << " at " << px << " " << py
-              << " static hit " << f0;
-          continue;
-        }
-        if (!f0) continue;
-        ++hits;
-        EXPECT_NEAR(h1.curveParam, h0.curveParam, 2e-4) << "shape " << static_cast<int>(sh.shape);
-        EXPECT_NEAR(glm::dot(Vec3(h1.geometricNormal), Vec3(h0.geometricNormal)), 1.0, 1e-4);
-        EXPECT_LT(glm::length(Vec3(h1.position) - (Vec3(h0.position) + t * shift)), 1e-4);
-        EXPECT_EQ(h1.curveIndex, 0u);
+    for (const Shape sh :
+         {Shape{CurveDesc::Shape::Round, false}, Shape{CurveDesc::Shape::Flat, false},
+          Shape{CurveDesc::Shape::Ribbon, false}, Shape{CurveDesc::Shape::Polyline, false},
+          Shape{CurveDesc::Shape::Round, true}}) {
+      auto curve = [&]() -> std::unique_ptr<Curve> {
+        if (sh.hermite) return makeHermite({-1, 0, 0}, {1, 0.2, 0}, {1, 2, 0}, {1, -2, 0});
+        return makeLinearSpline({{-1, 0, 0}, {0, 0.4, 0}, {1, 0, 0}}, {0.0, 0.5, 1.0});
+      };
+      SceneDesc fixed = orthoScene(32, 32, 4.0, 1);
+      test::addCurve(fixed, curve(), 0.1, sh.shape);
+      if (!sh.hermite && sh.shape != CurveDesc::Shape::Polyline) {
+        // A smooth curve for the cubic shapes.
+        fixed.curves[0].curve = makeBezier({{-1, 0, 0}, {-0.3, 0.8, 0}, {0.3, -0.8, 0}, {1, 0, 0}});
       }
+      SceneDesc moving = orthoScene(32, 32, 4.0, 1);
+      test::addCurve(moving, fixed.curves[0].curve->clone(), 0.1, sh.shape);
+      moving.camera.shutter = {0.0, 1.0};
+      moving.curves[0].motion =
+          motionAlong(makeLinearSpline({Vec3(0.0), shift}, {0.0, 1.0}), {0.0, 1.0});
+      if (shared) {
+        test::addCurve(moving, makeLinearSpline({{-1, 20, 0}, {1, 20, 0}}, {0.0, 1.0}), 0.1, sh.shape);
+        moving.curves[1].motion = moving.curves[0].motion;
+      }
+      const auto a = test::build(fixed), b = test::build(moving);
+      EXPECT_EQ(motionInstances(*b), shared ? 1u : 0u);
+      int hits = 0;
+      for (double px = -0.887; px <= 0.9; px += 0.15) {
+        for (double py = -0.487; py <= 0.5; py += 0.05) {  // off the exact tangencies of the grid
+          const double t = 0.3 + 0.5 * std::abs(px);
+          Ray r0;
+          r0.origin = Vec3f(Vec3(px, py, 5.0));
+          r0.direction = Vec3f(0, 0, -1);
+          Ray r1 = r0;
+          r1.origin = Vec3f(Vec3(px, py, 5.0) + t * shift);
+          r1.time = static_cast<float>(t);
+          SurfaceHit h0, h1;
+          const bool f0 = a->intersect(r0, h0), f1 = b->intersect(r1, h1);
+          if (f0 != f1) {
+            // Grazing the silhouette: float rounding of the moved control points may tip it.
+            EXPECT_GT(std::abs(f0 ? h0.across : h1.across), 0.9f)
+                << "shape " << static_cast<int>(sh.shape) << " at " << px << " " << py
+                << " static hit " << f0;
+            continue;
+          }
+          if (!f0) continue;
+          ++hits;
+          EXPECT_NEAR(h1.curveParam, h0.curveParam, 2e-4) << "shape " << static_cast<int>(sh.shape);
+          EXPECT_NEAR(glm::dot(Vec3(h1.geometricNormal), Vec3(h0.geometricNormal)), 1.0, 1e-4);
+          EXPECT_LT(glm::length(Vec3(h1.position) - (Vec3(h0.position) + t * shift)), 1e-4);
+          EXPECT_EQ(h1.curveIndex, 0u);
+        }
+      }
+      EXPECT_GT(hits, 20) << "shape " << static_cast<int>(sh.shape) << " shared " << shared;
     }
-    EXPECT_GT(hits, 20) << "shape " << static_cast<int>(sh.shape) << " shared " << shared;
   }
-  }
+}
+
+constexpr double kRodRadius = 0.05;
+
+/// Two straight rods of radius kRodRadius from x = -0.5 to 0.5, at y = 0 and y = 0.3 (local),
+/// thrown together: one motion, turning with the velocity, shared by both.
+SceneDesc thrownRods() {
+  SceneDesc s = orthoScene(8, 8, 4.0, 1);
+  test::addCurve(s, test::straightLineX(0.5), kRodRadius);
+  test::addCurve(s, makeBezier({{-0.5, 0.3, 0}, {-0.2, 0.3, 0}, {0.2, 0.3, 0}, {0.5, 0.3, 0}}), kRodRadius);
+  s.curves[0].motion = s.curves[1].motion = motionAlong(
+      makeBallistic({-1, -0.5, 0}, {2, 4, 0}, {0, -9.81, 0}, 1.0), {0.0, 1.0}, MotionOrient::Velocity);
+  return s;
 }
 
 TEST(MotionBlur, SharedTurningMotionHitsTheCurvesAtTheirExactPose) {
@@ -338,14 +351,10 @@ TEST(MotionBlur, SharedTurningMotionHitsTheCurvesAtTheirExactPose) {
   // the exact pose puts its surface, within the time-step tolerance (1 % of the pair's half
   // diagonal, about 0.006 here), with the normal pointing away from the axis. Rays past the
   // rod's end hit its end cap, a hemisphere the cap filter must test in the local frame.
-  constexpr double r = 0.05;
-  SceneDesc s = orthoScene(8, 8, 4.0, 1);
+  constexpr double r = kRodRadius;
+  SceneDesc s = thrownRods();
   s.camera.shutter = {0.0, 1.0};
-  test::addCurve(s, test::straightLineX(0.5), r);
-  test::addCurve(s, makeBezier({{-0.5, 0.3, 0}, {-0.2, 0.3, 0}, {0.2, 0.3, 0}, {0.5, 0.3, 0}}), r);
-  const auto motion = motionAlong(makeBallistic({-1, -0.5, 0}, {2, 4, 0}, {0, -9.81, 0}, 1.0), {0.0, 1.0},
-                                  MotionOrient::Velocity);
-  s.curves[0].motion = s.curves[1].motion = motion;
+  const auto motion = s.curves[0].motion;
   const auto scene = test::build(s);
   ASSERT_EQ(motionInstances(*scene), 1u);
   const auto* embree = dynamic_cast<const EmbreeTraceableScene*>(scene.get());
@@ -409,14 +418,10 @@ TEST(MotionBlur, SharedMotionWithAZeroShutterAndInPacketsHitsAtTheFramePose) {
   // Frame 6 at 12 fps is t = 0.5 and the shutter is closed: the instance has one transform,
   // the pose at 0.5. Rays aimed at points of the rods placed by that pose hit there, the same
   // one by one (rtcIntersect1) and in coherent packets of 16 (rtcIntersect16).
-  constexpr double r = 0.05;
-  SceneDesc s = orthoScene(8, 8, 4.0, 1);
+  constexpr double r = kRodRadius;
+  SceneDesc s = thrownRods();
   s.animation = {12.0, 6.0};
-  test::addCurve(s, test::straightLineX(0.5), r);
-  test::addCurve(s, makeBezier({{-0.5, 0.3, 0}, {-0.2, 0.3, 0}, {0.2, 0.3, 0}, {0.5, 0.3, 0}}), r);
-  const auto motion = motionAlong(makeBallistic({-1, -0.5, 0}, {2, 4, 0}, {0, -9.81, 0}, 1.0), {0.0, 1.0},
-                                  MotionOrient::Velocity);
-  s.curves[0].motion = s.curves[1].motion = motion;
+  const auto motion = s.curves[0].motion;
   const auto scene = test::build(s);
   ASSERT_EQ(motionInstances(*scene), 1u);
   const Pose pose = motion->poseAt(0.5);
