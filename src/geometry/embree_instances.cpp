@@ -65,52 +65,25 @@ void EmbreeTraceableScene::gatherMotionInstances(const SceneDesc& desc) {
   if (m_instances.empty()) return;
   m_errors.throwIfError("creating the motion instance scenes");
   // Their caps and joints go with them, in order.
-  std::vector<AuxSphere> keep;
-  std::vector<glm::vec4> keepVertices;
-  for (std::size_t k = 0; k < m_aux.size(); ++k) {
-    const std::int32_t instance = m_curveInfo[m_aux[k].curveIndex].instance;
-    if (instance < 0) {
-      keep.push_back(m_aux[k]);
-      keepVertices.push_back(m_auxVertices[k]);
-      continue;
-    }
+  moveAuxSpheresOut([&](std::uint32_t c) -> AuxSink {
+    const std::int32_t instance = m_curveInfo[c].instance;
+    if (instance < 0) return {};
     MotionInstance& mi = *m_instances[static_cast<std::size_t>(instance)];
-    mi.aux.push_back(m_aux[k]);
-    mi.auxVertices.push_back(m_auxVertices[k]);
-  }
-  m_aux = std::move(keep);
-  m_auxVertices = std::move(keepVertices);
+    return {&mi.aux, &mi.auxVertices};
+  });
 }
 
 void EmbreeTraceableScene::commitMotionInstanceParts(const SceneDesc& desc) {
   if (m_instances.empty()) return;
-  constexpr unsigned vec4Size = sizeof(glm::vec4);
   const Interval shutter = shutterInterval(desc);
   std::vector<Aabb> boxes(m_instances.size());
   for (const CurveGroup& g : m_groups) {
-    if (g.instance < 0) continue;
-    Aabb& box = boxes[static_cast<std::size_t>(g.instance)];
-    for (const glm::vec4& v : g.drawn.vertices) {
-      const Vec3 c(v), r(std::abs(static_cast<double>(v.w)));
-      box.extend(c - r);
-      box.extend(c + r);
-    }
+    if (g.instance >= 0) extendBySpheres(boxes[static_cast<std::size_t>(g.instance)], g.drawn.vertices);
   }
   for (std::size_t j = 0; j < m_instances.size(); ++j) {
     MotionInstance& mi = *m_instances[j];
-    for (const AuxSphere& a : mi.aux) {
-      boxes[j].extend(a.center - Vec3(a.radius));
-      boxes[j].extend(a.center + Vec3(a.radius));
-    }
-    if (!mi.aux.empty()) {
-      GeometryRef g(rtcNewGeometry(m_device.get(), RTC_GEOMETRY_TYPE_SPHERE_POINT));
-      rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, mi.auxVertices.data(), 0,
-                                 vec4Size, mi.auxVertices.size());
-      rtcSetGeometryUserData(g.get(), &mi.aux);
-      rtcSetGeometryIntersectFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
-      rtcSetGeometryOccludedFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
-      attach(g.get(), GeomKind::AuxSpheres, 0, static_cast<std::int32_t>(j));
-    }
+    extendBySpheres(boxes[j], mi.auxVertices);
+    if (!mi.aux.empty()) attachAuxSpheres(mi.auxVertices, mi.aux, static_cast<std::int32_t>(j));
     // One motion for the whole group, its steps chosen for the group's size.
     mi.poses = posesFor(*desc.curves[mi.curves.front()].motion, shutter, boxes[j]);
   }

@@ -49,16 +49,27 @@ std::vector<glm::vec4> moveAll(const Affine& a, const std::vector<glm::vec4>& v,
   return out;
 }
 
-/// Extends box by the spheres (x, y, z, radius w) of v.
-void extendBy(Aabb& box, const std::vector<glm::vec4>& v) {
+}  // namespace
+
+void EmbreeTraceableScene::moveAuxSpheresOut(const std::function<AuxSink(std::uint32_t curve)>& sinkOf) {
+  std::vector<AuxSphere> keep;
+  std::vector<glm::vec4> keepVertices;
+  for (std::size_t k = 0; k < m_aux.size(); ++k) {
+    const AuxSink sink = sinkOf(m_aux[k].curveIndex);
+    (sink.spheres ? *sink.spheres : keep).push_back(m_aux[k]);
+    (sink.spheres ? *sink.vertices : keepVertices).push_back(m_auxVertices[k]);
+  }
+  m_aux = std::move(keep);
+  m_auxVertices = std::move(keepVertices);
+}
+
+void EmbreeTraceableScene::extendBySpheres(Aabb& box, const std::vector<glm::vec4>& v) {
   for (const glm::vec4& p : v) {
     const Vec3 c(p), r(std::abs(static_cast<double>(p.w)));
     box.extend(c - r);
     box.extend(c + r);
   }
 }
-
-}  // namespace
 
 Affine EmbreeTraceableScene::interpolatePoses(const std::vector<Affine>& poses, float time) {
   const int k = static_cast<int>(poses.size());
@@ -109,22 +120,12 @@ void EmbreeTraceableScene::splitMovingGeometry(const SceneDesc& desc) {
   // Caps, joints and overlay points: one part per moving curve, static ones keep their order.
   {
     std::map<std::uint32_t, MovingPart*> parts;
-    std::vector<AuxSphere> keep;
-    std::vector<glm::vec4> keepVertices;
-    for (std::size_t k = 0; k < m_aux.size(); ++k) {
-      const std::uint32_t c = m_aux[k].curveIndex;
-      if (!curveMoves(c)) {
-        keep.push_back(m_aux[k]);
-        keepVertices.push_back(m_auxVertices[k]);
-        continue;
-      }
+    moveAuxSpheresOut([&](std::uint32_t c) -> AuxSink {
+      if (!curveMoves(c)) return {};
       MovingPart*& p = parts[c];
       if (!p) p = &newPart(GeomKind::AuxSpheres, false, c);
-      p->aux.push_back(m_aux[k]);
-      p->vertices.push_back(m_auxVertices[k]);
-    }
-    m_aux = std::move(keep);
-    m_auxVertices = std::move(keepVertices);
+      return {&p->aux, &p->vertices};
+    });
   }
 
   // Overlay tubes and cones. A segment uses vertices i and i + 1 (neighbour flags rely on
@@ -215,12 +216,12 @@ void EmbreeTraceableScene::splitMovingGeometry(const SceneDesc& desc) {
   for (const auto& [key, partIndices] : owners) {
     const auto [object, index] = key;
     Aabb box;
-    if (!object) extendBy(box, tracedCurve(index).vertices);
+    if (!object) extendBySpheres(box, tracedCurve(index).vertices);
     for (std::size_t pi : partIndices) {
       const MovingPart& p = *m_moving[pi];
-      extendBy(box, p.vertices);
-      extendBy(box, p.lines.vertices);
-      extendBy(box, p.mesh.vertices);
+      extendBySpheres(box, p.vertices);
+      extendBySpheres(box, p.lines.vertices);
+      extendBySpheres(box, p.mesh.vertices);
     }
     const MotionPath& motion = object ? *desc.objects[index].motion : *desc.curves[index].motion;
     const std::vector<Affine> poses = posesFor(motion, shutter, box);

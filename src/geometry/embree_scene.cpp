@@ -392,19 +392,22 @@ std::uint32_t EmbreeTraceableScene::attach(RTCGeometry g, GeomKind kind, std::ui
   return id;
 }
 
+void EmbreeTraceableScene::attachAuxSpheres(std::vector<glm::vec4>& vertices, std::vector<AuxSphere>& spheres,
+                                            std::int32_t instance) {
+  GeometryRef g(rtcNewGeometry(m_device.get(), RTC_GEOMETRY_TYPE_SPHERE_POINT));
+  rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, vertices.data(), 0,
+                             sizeof(glm::vec4), vertices.size());
+  rtcSetGeometryUserData(g.get(), &spheres);
+  rtcSetGeometryIntersectFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
+  rtcSetGeometryOccludedFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
+  attach(g.get(), GeomKind::AuxSpheres, 0, instance);
+}
+
 void EmbreeTraceableScene::commitGeometries() {
   RTCDevice dev = m_device.get();
   constexpr unsigned vec4Size = sizeof(glm::vec4);
   commitCurveGroups();
-  if (!m_aux.empty()) {
-    GeometryRef g(rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_SPHERE_POINT));
-    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, m_auxVertices.data(), 0,
-                               vec4Size, m_auxVertices.size());
-    rtcSetGeometryUserData(g.get(), &m_aux);
-    rtcSetGeometryIntersectFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
-    rtcSetGeometryOccludedFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
-    attach(g.get(), GeomKind::AuxSpheres, 0);
-  }
+  if (!m_aux.empty()) attachAuxSpheres(m_auxVertices, m_aux);
   for (auto [set, type, kind] : {std::tuple{&m_lines, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE, GeomKind::OverlayLines},
                                  std::tuple{&m_cones, RTC_GEOMETRY_TYPE_CONE_LINEAR_CURVE, GeomKind::OverlayCones}}) {
     if (set->indices.empty()) continue;

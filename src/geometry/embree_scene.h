@@ -119,6 +119,9 @@ class EmbreeTraceableScene final : public TraceableScene {
   void parallelFor(std::size_t n, const std::function<void(std::size_t)>& body) const;
   /// Commits g and attaches it to the top-level scene, or to motion instance `instance`'s.
   std::uint32_t attach(RTCGeometry g, GeomKind kind, std::uint32_t index, std::int32_t instance = -1);
+  /// The sphere geometry of end caps, joints and overlay points, with the cap filter.
+  void attachAuxSpheres(std::vector<glm::vec4>& vertices, std::vector<AuxSphere>& spheres,
+                        std::int32_t instance = -1);
   /// Keeps the outer half of end caps only; the geometry's user data is its std::vector<AuxSphere>.
   static void auxSphereFilter(const RTCFilterFunctionNArguments* args);
 
@@ -145,6 +148,15 @@ class EmbreeTraceableScene final : public TraceableScene {
   /// The interpolated pose at ray time `time` in [0, 1] of K poses at evenly spaced times,
   /// as Embree interpolates time steps (vertex buffers or instance matrices) linearly.
   static Affine interpolatePoses(const std::vector<Affine>& poses, float time);
+  /// Where moveAuxSpheresOut puts a curve's spheres; null: they stay in m_aux.
+  struct AuxSink {
+    std::vector<AuxSphere>* spheres = nullptr;
+    std::vector<glm::vec4>* vertices = nullptr;
+  };
+  /// Moves the spheres of m_aux (and their vertices) whose curve has a sink there, in order.
+  void moveAuxSpheresOut(const std::function<AuxSink(std::uint32_t curve)>& sinkOf);
+  /// Extends box by the spheres (x, y, z, radius w) of v.
+  static void extendBySpheres(Aabb& box, const std::vector<glm::vec4>& v);
   /// The poses at the time steps chooseTimeSteps picks for what `localBox` holds.
   static std::vector<Affine> posesFor(const MotionPath& motion, Interval shutter, const Aabb& localBox);
   void splitMovingGeometry(const SceneDesc& desc);
