@@ -48,7 +48,7 @@ void EmbreeTraceableScene::gatherMotionInstances(const SceneDesc& desc) {
     if (fresh) members.emplace_back();
     members[it->second].push_back(c);
   }
-  for (std::vector<std::uint32_t>& curves : members) {
+  for (const std::vector<std::uint32_t>& curves : members) {
     if (curves.size() < 2) continue;
     bool overlay = false;
     for (std::uint32_t c : curves) overlay = overlay || drawsOverlay[c];
@@ -59,7 +59,7 @@ void EmbreeTraceableScene::gatherMotionInstances(const SceneDesc& desc) {
     rtcSetSceneFlags(mi->scene.get(), RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(mi->scene.get(), RTC_BUILD_QUALITY_MEDIUM);
     for (std::uint32_t c : curves) m_curveInfo[c].instance = index;
-    mi->curves = std::move(curves);
+    mi->motion = desc.curves[curves.front()].motion.get();
     m_instances.push_back(std::move(mi));
   }
   if (m_instances.empty()) return;
@@ -85,7 +85,7 @@ void EmbreeTraceableScene::commitMotionInstanceParts(const SceneDesc& desc) {
     extendBySpheres(boxes[j], mi.auxVertices);
     if (!mi.aux.empty()) attachAuxSpheres(mi.auxVertices, mi.aux, static_cast<std::int32_t>(j));
     // One motion for the whole group, its steps chosen for the group's size.
-    mi.poses = posesFor(*desc.curves[mi.curves.front()].motion, shutter, boxes[j]);
+    mi.poses = posesFor(*mi.motion, shutter, boxes[j]);
   }
   m_errors.throwIfError("creating the motion instance geometries");
 }

@@ -177,7 +177,7 @@ class EmbreeTraceableScene final : public TraceableScene {
     std::vector<GeomInfo> geoms;          ///< indexed by geomID within `scene`
     std::vector<AuxSphere> aux;           ///< the members' end caps and kink joints
     std::vector<glm::vec4> auxVertices;
-    std::vector<std::uint32_t> curves;    ///< member curve indices, increasing
+    const MotionPath* motion = nullptr;   ///< the members' shared motion; the SceneDesc's, read only while building
     std::vector<Affine> poses;            ///< K >= 1 transforms, as MovingPart::poses
   };
   void gatherMotionInstances(const SceneDesc& desc);
