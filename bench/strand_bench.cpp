@@ -2,7 +2,8 @@
 //
 //   strand_bench [--quick] [--json OUT] [--sizes 1000,10000,...] [--variant single|multi|all]
 //                [--shape round|flat|all] [--res 512] [--spp 1] [--path-spp 1] [--threads 0]
-//                [--seed 1] [--raw full|basic|none] [--no-split] [--split-ratio K] [--scaling]
+//                [--seed 1] [--raw full|basic|none] [--no-split] [--split-ratio K]
+//                [--split-per-ray P] [--scaling]
 //                [--ratio-threads 1] [--raw-only NAME,NAME...]
 //   strand_bench --write-scene FILE --variant single|multi --n N --shape round|flat
 //                [--res 512] [--spp 1] [--seed 1]
@@ -74,6 +75,7 @@ struct Options {
   std::vector<std::string> rawOnly;  ///< --raw-only: these raw variants alone (all when empty)
   bool split = true;
   double splitRatio = CurveSplit{}.lengthRatio;
+  double splitPerRay = CurveSplit{}.piecesPerRay;  ///< the ray budget of the split (0: none)
   bool scaling = false;
   int ratioThreads = 1;
   bool noCaps = false;  ///< experiment: curves without end caps
@@ -115,6 +117,7 @@ Options parseArgs(int argc, char** argv) {
     else if (a == "--raw-only") o.rawOnly = splitList(value(i));
     else if (a == "--no-split") o.split = false;
     else if (a == "--split-ratio") o.splitRatio = std::stod(value(i));
+    else if (a == "--split-per-ray") o.splitPerRay = std::stod(value(i));
     else if (a == "--scaling") o.scaling = true;
     else if (a == "--no-caps") o.noCaps = true;
     else if (a == "--primary-only") o.primaryOnly = std::stoi(value(i));
@@ -238,7 +241,11 @@ int runChild(const Options& o) {
 
   desc.geometry.split = o.split;
   desc.geometry.splitLengthRatio = o.splitRatio;
+  desc.geometry.splitPiecesPerRay = o.splitPerRay;
+  // The split's ray budget is that of the path render (the primary-ray passes are measurements on top).
+  desc.film.spp = o.pathSpp;
   const GeometryOptions geo = geometryOptionsFor(desc, threads);
+  desc.film.spp = o.spp;
   t0 = Clock::now();
   const double buildCpu0 = processCpuSeconds();
   const auto scene = TraceableScene::build(desc, geo, {});
@@ -248,6 +255,7 @@ int runChild(const Options& o) {
   const double hwmBuild = procStatusMiB("VmHWM:");
   emit("segments", static_cast<double>(bs.curveSegments));
   emit("traced_segments", static_cast<double>(bs.tracedSegments));
+  emit("unsplit_segments", static_cast<double>(bs.unsplitSegments));
   emit("lower_s", bs.lowerSeconds);
   emit("bvh_s", bs.bvhSeconds);
   emit("build_s", buildWall);
@@ -386,7 +394,8 @@ bool runOne(const Options& o, const std::string& variant, const std::string& sha
   std::ostringstream cmd;
   cmd << "'" << selfPath() << "' --child --variant " << variant << " --shape " << shape << " --n " << n << " --res "
       << o.res << " --spp " << o.spp << " --path-spp " << o.pathSpp << " --threads " << o.threads << " --seed "
-      << o.seed << " --raw " << o.raw << " --split-ratio " << o.splitRatio << (o.split ? "" : " --no-split")
+      << o.seed << " --raw " << o.raw << " --split-ratio " << o.splitRatio << " --split-per-ray " << o.splitPerRay
+      << (o.split ? "" : " --no-split")
       << " --ratio-threads " << o.ratioThreads << (o.scaling ? " --scaling" : "") << (o.quick ? " --quick" : "");
   if (!o.rawOnly.empty()) {
     cmd << " --raw-only ";

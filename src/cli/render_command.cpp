@@ -128,11 +128,13 @@ int runRender(const RenderCliOptions& o) {
     ~Restore() { removeInterruptHandlers(); }
   } restore;
 
-  const GeometryOptions geo = geometryOptionsFor(desc, o.threads.value_or(0));
+  GeometryOptions geo = geometryOptionsFor(desc, o.threads.value_or(0));
   const auto warn = [](const std::string& warning) { std::cerr << "curvetrace: warning: " << warning << "\n"; };
   const bool reuse = geometryIsStatic(desc);
   std::unique_ptr<TraceableScene> scene;
   const std::size_t frameCount = sequence ? frames.size() : 1;
+  // One build serves every frame: its split may spend the rays of all of them.
+  if (reuse) geo.split.expectedRays *= static_cast<double>(frameCount);
   for (std::size_t k = 0; k < frameCount; ++k) {
     if (sequence) {
       desc.animation.frame = frames[k];
@@ -170,8 +172,13 @@ int runRender(const RenderCliOptions& o) {
     if (!o.quiet) {
       const BuildStats& bs = scene->stats();
       if (rebuilt) {
-        std::printf("scene build  %8.3f s  (%zu curve segments, %.1f MiB of buffers, Embree %s)\n", bs.seconds,
-                    bs.curveSegments, static_cast<double>(bs.bytes) / (1024.0 * 1024.0), bs.isa.c_str());
+        std::printf("scene build  %8.3f s  (%zu curve segments, %zu traced, %.1f MiB of buffers, Embree %s)\n",
+                    bs.seconds, bs.curveSegments, bs.tracedSegments, static_cast<double>(bs.bytes) / (1024.0 * 1024.0),
+                    bs.isa.c_str());
+        if (bs.unsplitSegments > 0) {
+          std::printf("             (%zu segments drawn whole: the render's rays do not pay for their pieces;"
+                      " geometry.split_pieces_per_ray)\n", bs.unsplitSegments);
+        }
       } else {
         std::printf("scene build  (reused: only the camera moves)\n");
       }

@@ -11,15 +11,19 @@ namespace ct {
 
 namespace {
 
+bool splittable(const CurveBuffers& b, const CurveSplit& split) {
+  return split.enabled && b.basis != CurveBasis::Linear && b.style != CurveStyle::NormalOriented &&
+         b.style != CurveStyle::Cone;
+}
+
 double angleBetween(const Vec3& a, const Vec3& b) {
   const double la = glm::length(a), lb = glm::length(b);
   if (!(la > 0.0) || !(lb > 0.0)) return 0.0;
   return std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0));
 }
 
-}  // namespace
-
-int splitPieceCount(const std::array<glm::dvec4, 4>& bz, const CurveSplit& split) {
+/// Pieces by the rule alone (no budget).
+int rulePieceCount(const std::array<glm::dvec4, 4>& bz, const CurveSplit& split) {
   if (!split.enabled || split.maxPieces <= 1) return 1;
   const Vec3 l0 = Vec3(bz[1]) - Vec3(bz[0]), l1 = Vec3(bz[2]) - Vec3(bz[1]), l2 = Vec3(bz[3]) - Vec3(bz[2]);
   const double length = glm::length(l0) + glm::length(l1) + glm::length(l2);
@@ -34,12 +38,38 @@ int splitPieceCount(const std::array<glm::dvec4, 4>& bz, const CurveSplit& split
   return static_cast<int>(std::clamp(k, 1.0, static_cast<double>(split.maxPieces)));
 }
 
+}  // namespace
+
+int splitPieceCount(const std::array<glm::dvec4, 4>& bz, const CurveSplit& split) {
+  const int k = rulePieceCount(bz, split);
+  return k < split.splitFrom ? 1 : k;
+}
+
+void countWantedPieces(const CurveBuffers& b, const CurveSplit& split, PieceHistogram& histogram) {
+  if (!splittable(b, split)) return;
+  for (std::size_t s = 0; s < b.segmentCount(); ++s) {
+    ++histogram.at(static_cast<std::size_t>(rulePieceCount(segmentBezier(b, s), split)));
+  }
+}
+
+int splitThreshold(const PieceHistogram& histogram, const CurveSplit& split) {
+  if (!(split.piecesPerRay > 0.0) || !(split.expectedRays > 0.0)) return 2;
+  const double budget = split.piecesPerRay * split.expectedRays;
+  double extra = 0.0;
+  int from = static_cast<int>(histogram.size());
+  for (int k = from - 1; k >= 2; --k) {
+    const std::size_t count = histogram[static_cast<std::size_t>(k)];
+    if (count == 0) continue;  // k* is a count some segment has (or 2, or maxPieces + 1)
+    extra += static_cast<double>(count) * (k - 1);
+    if (extra > budget) return from;
+    from = k;
+  }
+  return 2;
+}
+
 CurveBuffers splitForTracing(const CurveBuffers& b, const CurveSplit& split) {
   CurveBuffers out;
-  if (!split.enabled || b.basis == CurveBasis::Linear || b.style == CurveStyle::NormalOriented ||
-      b.style == CurveStyle::Cone) {
-    return out;
-  }
+  if (!splittable(b, split)) return out;
   const std::size_t m = b.segmentCount();
   std::vector<int> pieces(m);
   bool any = false;

@@ -11,10 +11,21 @@
 //   theta = angle(b1 - b0, b2 - b1) + angle(b2 - b1, b3 - b2)  (>= total turning)
 //   k     = clamp(max(ceil(L / (lengthRatio * r_max)), ceil(theta / maxTurn)), 1, maxPieces)
 // pieces of equal parameter length.
+//
+// Pieces pay only when enough rays are traced. On 10^6 single-segment strands an extra
+// piece cost about 3 us of build (2 cores) and the full split saved about 1.3 us per
+// traced ray, but splitting only some segments saved little (docs/performance.md,
+// "Seventh session"): a preview of a fur at 1 spp built for 14 s to save 1 s of render.
+// So the scene has a budget of piecesPerRay x the rays the render will trace for its
+// extra pieces (k - 1 per segment), and spends it on the segments that ask for the most
+// pieces: those with k >= k* are split, the others drawn whole, k* the smallest count
+// whose segments fit the budget. The choice depends on the scene and the render only
+// (integer counts), not on the thread count.
 
 #include "geometry/curve_buffers.h"
 
 #include <array>
+#include <vector>
 
 namespace ct {
 
@@ -24,9 +35,25 @@ struct CurveSplit {
   double lengthRatio = 16.0;    ///< target piece length in units of the segment's largest radius
   double maxTurnDegrees = 30.0; ///< largest turning of the control polygon per piece
   int maxPieces = 16;           ///< per original segment
+  double piecesPerRay = 0.3;    ///< the budget: extra pieces per expected ray; 0 = no limit
+  double expectedRays = 0.0;    ///< the rays the render will trace; 0 = unknown (no limit)
+  /// Segments the rule gives fewer pieces are drawn whole: k* above, set by the scene
+  /// build (splitThreshold); 2 = every segment the rule splits.
+  int splitFrom = 2;
 };
 
-/// Pieces segment bz needs by the rule above (1 when splitting is disabled).
+/// Segments per piece count the rule asks for (index k = pieces, 0..maxPieces), budget ignored.
+using PieceHistogram = std::vector<std::size_t>;
+
+/// Adds the rule's piece count of each of b's segments to `histogram` (sized maxPieces + 1);
+/// nothing for buffers splitForTracing leaves whole.
+void countWantedPieces(const CurveBuffers& b, const CurveSplit& split, PieceHistogram& histogram);
+
+/// k* for a scene whose segments want `histogram`: 2 within the budget (or without one),
+/// maxPieces + 1 when not even the longest segments fit.
+int splitThreshold(const PieceHistogram& histogram, const CurveSplit& split);
+
+/// Pieces segment bz gets by the rule above (1 when splitting is disabled or k < splitFrom).
 int splitPieceCount(const std::array<glm::dvec4, 4>& bz, const CurveSplit& split);
 
 /// The buffers Embree should draw for b: b's segments split into cubic Bezier pieces

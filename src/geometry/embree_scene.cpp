@@ -108,6 +108,13 @@ GeometryOptions geometryOptionsFor(const SceneDesc& desc, int threads) {
   o.split.lengthRatio = desc.geometry.splitLengthRatio;
   o.split.maxTurnDegrees = desc.geometry.splitMaxTurnDegrees;
   o.split.maxPieces = desc.geometry.splitMaxPieces;
+  o.split.piecesPerRay = desc.geometry.splitPiecesPerRay;
+  // Rays per camera sample: one for the debug view, a camera and an occlusion ray for AO,
+  // about three for the path tracer (camera, shadow and continuation rays, most paths short).
+  const double perSample = desc.integrator.type == IntegratorDesc::Type::Debug ? 1.0
+                           : desc.integrator.type == IntegratorDesc::Type::Ao  ? 2.0
+                                                                               : 3.0;
+  o.split.expectedRays = static_cast<double>(desc.film.width) * desc.film.height * desc.film.spp * perSample;
   return o;
 }
 
@@ -213,14 +220,38 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
     if (m_curves[i].style == CurveStyle::Flat) {
       info.tessellationRate = prepareFlatCurve(m_curves[i], camera, options.imageHeight);
     }
-    // Long segments are drawn as shorter exact pieces: Embree traces them much faster.
-    m_drawn[i] = splitForTracing(m_curves[i], options.split);
-    if (m_drawn[i].style == CurveStyle::Flat && m_drawn[i].segmentCount() > 0) {
-      info.drawnRate = flatTessellationRate(m_drawn[i], camera, options.imageHeight);
-    }
   };
   // Curves are independent; the result does not depend on the order or thread count.
   parallelFor(n, lowerOne);
+
+  // Long segments are drawn as shorter exact pieces: Embree traces them much faster, but
+  // only as many as the rays of the render pay for (curve_split.h).
+  CurveSplit split = options.split;
+  if (split.enabled && split.maxPieces > 1 && split.piecesPerRay > 0.0 && split.expectedRays > 0.0) {
+    // A histogram per block of curves, summed (integers: the same on any thread count).
+    constexpr std::size_t block = 4096;
+    const auto bins = static_cast<std::size_t>(split.maxPieces) + 1;
+    std::vector<PieceHistogram> wanted((n + block - 1) / block, PieceHistogram(bins, 0));
+    parallelFor(wanted.size(), [&](std::size_t j) {
+      const std::size_t end = std::min(n, (j + 1) * block);
+      for (std::size_t i = j * block; i < end; ++i) countWantedPieces(m_curves[i], split, wanted[j]);
+    });
+    PieceHistogram total(bins, 0);
+    for (const PieceHistogram& h : wanted) {
+      for (std::size_t k = 0; k < bins; ++k) total[k] += h[k];
+    }
+    split.splitFrom = splitThreshold(total, split);
+    for (std::size_t k = 2; k < bins; ++k) {
+      m_stats.wantedExtraPieces += total[k] * (k - 1);
+      if (static_cast<int>(k) < split.splitFrom) m_stats.unsplitSegments += total[k];
+    }
+  }
+  parallelFor(n, [&](std::size_t i) {
+    m_drawn[i] = splitForTracing(m_curves[i], split);
+    if (m_drawn[i].style == CurveStyle::Flat && m_drawn[i].segmentCount() > 0) {
+      m_curveInfo[i].drawnRate = flatTessellationRate(m_drawn[i], camera, options.imageHeight);
+    }
+  });
   // Warnings in curve order, one per curve at most.
   if (warn) {
     for (const auto& w : warnings) {

@@ -29,6 +29,8 @@ struct BuildStats {
   double bvhSeconds = 0.0;    ///< rtcCommitScene
   std::size_t tracedSegments = 0;  ///< curve segments handed to Embree (after splitting)
   std::size_t curveSegments = 0;
+  std::size_t wantedExtraPieces = 0;  ///< pieces the split's rule adds before the ray budget (0 without one; curve_split.h)
+  std::size_t unsplitSegments = 0;    ///< segments the rule would split that the budget left whole
   std::size_t bytes = 0;    ///< vertex/index buffers
   std::string isa;          ///< Embree's ISA (e.g. "AVX512")
 };

@@ -138,6 +138,7 @@ TEST(CurveSplit, SceneGeometrySettingsReachTheBuild) {
   EXPECT_EQ(defaults.split.lengthRatio, CurveSplit{}.lengthRatio);
   EXPECT_EQ(defaults.split.maxTurnDegrees, CurveSplit{}.maxTurnDegrees);
   EXPECT_EQ(defaults.split.maxPieces, CurveSplit{}.maxPieces);
+  EXPECT_EQ(defaults.split.piecesPerRay, CurveSplit{}.piecesPerRay);
   // A straight segment of length 2 and radius 0.013: ceil(2 / (K 0.013)) pieces.
   auto sceneWithRatio = [](bool split, double ratio) {
     std::vector<CurveDesc> curves;
@@ -156,6 +157,100 @@ TEST(CurveSplit, SceneGeometrySettingsReachTheBuild) {
   }
   const SceneDesc off = sceneWithRatio(false, 4.0);
   EXPECT_EQ(test::build(off, geometryOptionsFor(off, 1)).scene->stats().tracedSegments, 1u);
+}
+
+TEST(CurveSplit, RayBudgetGoesToTheSegmentsThatAskForTheMostPieces) {
+  CurveSplit split;
+  split.maxPieces = 8;
+  split.piecesPerRay = 1.0;
+  PieceHistogram h(9, 0);
+  h[1] = 100;  // whole anyway: no extra pieces
+  h[2] = 10;   // 10 extra pieces
+  h[4] = 5;    // 15 extra pieces
+  split.expectedRays = 0.0;  // unknown: no limit
+  EXPECT_EQ(splitThreshold(h, split), 2);
+  split.expectedRays = 25.0;  // both fit exactly
+  EXPECT_EQ(splitThreshold(h, split), 2);
+  split.expectedRays = 24.0;  // only the segments of 4 pieces
+  EXPECT_EQ(splitThreshold(h, split), 4);
+  split.expectedRays = 15.0;
+  EXPECT_EQ(splitThreshold(h, split), 4);
+  split.expectedRays = 14.0;  // not even those
+  EXPECT_EQ(splitThreshold(h, split), 9);
+  split.piecesPerRay = 0.0;  // no budget
+  EXPECT_EQ(splitThreshold(h, split), 2);
+}
+
+/// 3 long straight curves (2 units, 10 pieces each by the rule) and 20 short ones
+/// (0.3 units, 2 pieces each), radius 0.013, side by side along y.
+SceneDesc longAndShortCurves(int width, int height, int spp, double piecesPerRay) {
+  std::vector<CurveDesc> curves;
+  for (int i = 0; i < 23; ++i) {
+    const double y = -0.55 + 0.05 * i;
+    const double half = i < 3 ? 1.0 : 0.15;
+    curves.push_back(curveDesc(makeBezier({Vec3(-half, y, 0), Vec3(-half / 3, y, 0), Vec3(half / 3, y, 0), Vec3(half, y, 0)}),
+                               0.013));
+  }
+  SceneDesc desc = test::sceneWith(std::move(curves));
+  desc.film.width = width;
+  desc.film.height = height;
+  desc.film.spp = spp;
+  desc.integrator.type = IntegratorDesc::Type::Debug;  // one ray per sample
+  desc.geometry.splitPiecesPerRay = piecesPerRay;
+  return desc;
+}
+
+TEST(CurveSplit, ARenderOfFewRaysDrawsTheShortSegmentsWhole) {
+  // Extra pieces wanted: 3 x 9 for the long curves, 20 x 1 for the short ones.
+  // 4x4 pixels at 1 spp, 2 pieces per ray: a budget of 32 pays for the long curves only.
+  const SceneDesc few = longAndShortCurves(4, 4, 1, 2.0);
+  EXPECT_EQ(geometryOptionsFor(few, 1).split.expectedRays, 16.0);
+  for (int threads : {1, 2}) {
+    const auto built = test::build(few, geometryOptionsFor(few, threads));
+    const BuildStats& st = built.scene->stats();
+    EXPECT_EQ(st.curveSegments, 23u);
+    EXPECT_EQ(st.tracedSegments, 3u * 10u + 20u) << threads << " threads";
+    EXPECT_EQ(st.unsplitSegments, 20u);
+    EXPECT_EQ(st.wantedExtraPieces, 47u);
+  }
+  // 64x64 pixels pay for every piece; a budget of 0 is no limit.
+  for (const auto& [size, perRay] : {std::pair{64, 2.0}, std::pair{4, 0.0}}) {
+    const SceneDesc full = longAndShortCurves(size, size, 1, perRay);
+    const auto built = test::build(full, geometryOptionsFor(full, 2));
+    EXPECT_EQ(built.scene->stats().tracedSegments, 3u * 10u + 20u * 2u);
+    EXPECT_EQ(built.scene->stats().unsplitSegments, 0u);
+  }
+  // The path tracer counts three rays per sample, AO two.
+  SceneDesc path = longAndShortCurves(4, 4, 1, 2.0);
+  path.integrator.type = IntegratorDesc::Type::Path;
+  EXPECT_EQ(geometryOptionsFor(path, 1).split.expectedRays, 48.0);
+  path.integrator.type = IntegratorDesc::Type::Ao;
+  EXPECT_EQ(geometryOptionsFor(path, 1).split.expectedRays, 32.0);
+}
+
+TEST(CurveSplit, CurvesDrawnWholeByTheBudgetAreHitWhereTheSplitOnesAre) {
+  const SceneDesc few = longAndShortCurves(4, 4, 1, 2.0), full = longAndShortCurves(4, 4, 1, 0.0);
+  const auto a = test::build(few, geometryOptionsFor(few, 1));
+  const auto b = test::build(full, geometryOptionsFor(full, 1));
+  ASSERT_LT(a.scene->stats().tracedSegments, b.scene->stats().tracedSegments);
+  int hits = 0, differ = 0;
+  for (int i = 0; i < 3000; ++i) {
+    // Rays down -z across all 23 tubes, at x inside the short ones.
+    const float x = -0.14f + 0.28f * static_cast<float>((i * 7919) % 3000) / 3000.0f;
+    const float y = -0.58f + 1.16f * static_cast<float>(i) / 3000.0f;
+    const Ray r = test::ray(Vec3f(x, y, 5.0f), Vec3f(0.0f, 0.0f, -1.0f));
+    SurfaceHit ha, hb;
+    const bool fa = a.scene->intersect(r, ha), fb = b.scene->intersect(r, hb);
+    differ += fa != fb;
+    if (fa && fb) {
+      ++hits;
+      EXPECT_EQ(ha.curveIndex, hb.curveIndex);
+      EXPECT_NEAR(ha.curveParam, hb.curveParam, 1e-4);
+      EXPECT_NEAR(ha.distance, hb.distance, 1e-4f);
+    }
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_LE(differ, 3) << "of " << hits << " hits";
 }
 
 }  // namespace

@@ -72,14 +72,17 @@ TEST(SceneParser, CameraFilmIntegrator) {
 
 TEST(SceneParser, GeometrySettings) {
   const ct::SceneDesc s = ct::parseScene(
-      R"({"geometry": {"split": false, "split_length_ratio": 4, "split_max_turn": 15, "split_max_pieces": 32}})",
+      R"({"geometry": {"split": false, "split_length_ratio": 4, "split_max_turn": 15, "split_max_pieces": 32,
+          "split_pieces_per_ray": 0.05}})",
       "g.json");
   EXPECT_FALSE(s.geometry.split);
   EXPECT_DOUBLE_EQ(s.geometry.splitLengthRatio, 4.0);
   EXPECT_DOUBLE_EQ(s.geometry.splitMaxTurnDegrees, 15.0);
   EXPECT_EQ(s.geometry.splitMaxPieces, 32);
+  EXPECT_DOUBLE_EQ(s.geometry.splitPiecesPerRay, 0.05);
   for (const char* bad : {R"({"geometry": {"split_max_pieces": 0}})", R"({"geometry": {"split_length_ratio": 0}})",
                           R"({"geometry": {"split_max_turn": 200}})", R"({"geometry": {"split": 1}})",
+                          R"({"geometry": {"split_pieces_per_ray": -1}})",
                           R"({"geometry": {"splitt": true}})"}) {
     try {
       ct::parseScene(bad, "g.json");
