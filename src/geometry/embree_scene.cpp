@@ -157,7 +157,7 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   // The geometries hold everything hits need from here on (move-assigned temporaries: the
   // storage goes too, which `= {}` would keep).
   m_curves = std::vector<CurveBuffers>();
-  m_drawn = std::vector<CurveBuffers>();
+  m_drawn = std::vector<std::unique_ptr<CurveBuffers>>();
   const auto bvhStart = std::chrono::steady_clock::now();
   m_stats.lowerSeconds = std::chrono::duration<double>(bvhStart - start).count();
   commitMotionInstances();  // their scenes' BVHs first: an instance needs a committed scene
@@ -247,10 +247,12 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
     }
   }
   parallelFor(n, [&](std::size_t i) {
-    m_drawn[i] = splitForTracing(m_curves[i], split);
-    if (m_drawn[i].style == CurveStyle::Flat && m_drawn[i].segmentCount() > 0) {
-      m_curveInfo[i].drawnRate = flatTessellationRate(m_drawn[i], camera, options.imageHeight);
+    CurveBuffers pieces = splitForTracing(m_curves[i], split);
+    if (pieces.segmentCount() == 0) return;
+    if (pieces.style == CurveStyle::Flat) {
+      m_curveInfo[i].drawnRate = flatTessellationRate(pieces, camera, options.imageHeight);
     }
+    m_drawn[i] = std::make_unique<CurveBuffers>(std::move(pieces));
   });
   // Warnings in curve order, one per curve at most.
   if (warn) {
@@ -270,9 +272,9 @@ void EmbreeTraceableScene::parallelFor(std::size_t n, const std::function<void(s
 }
 
 void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
-  // Each curve's spheres are found on its own (in parallel), then appended in curve order.
-  std::vector<std::vector<AuxSphere>> perCurve(m_curves.size());
-  parallelFor(m_curves.size(), [&](std::size_t i) {
+  // Each curve's spheres are found on its own (in parallel), counted first and then written
+  // straight to their places in curve order: per-curve lists held 10^6 strands' caps twice.
+  auto forEachSphere = [&](std::size_t i, auto&& emit) {
     const CurveBuffers& b = m_curves[i];
     // Embree's round linear curves already have spheres at both ends and at the
     // joints (given the neighbour flags); they cannot be drawn open.
@@ -284,7 +286,6 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
     const Vec3 t0 = safeNormalize(s0.d1), t1 = safeNormalize(s1.d1);
     const double tol = 1e-6 * (maxAbs(s0.p) + b.maxRadius);
     const bool closed = glm::length(s0.p - s1.p) <= tol && glm::dot(t0, t1) > 0.9999;
-    std::vector<AuxSphere>& out = perCurve[i];
     auto add = [&](const SegmentPoint& s, const Vec3& axis, const Vec3& tangent, double param) {
       if (!(s.r > 0.0)) return;
       AuxSphere a;
@@ -295,7 +296,7 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
       a.curveIndex = static_cast<std::uint32_t>(i);
       a.param = param;
       a.material = cd.material;
-      out.push_back(a);
+      emit(a);
     };
     // Swept circles end in open rims: hemispheres facing out along the end tangents.
     if (cd.endCaps && !closed) {
@@ -314,17 +315,26 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
       joint.r = std::max(a.r, c.r);
       add(joint, Vec3(0.0), safeNormalize(ta + tc), b.segmentRange[s].t1);
     }
-  });
+  };
+  const std::size_t n = m_curves.size();
+  std::vector<std::uint32_t> count(n, 0);
+  parallelFor(n, [&](std::size_t i) { forEachSphere(i, [&](const AuxSphere&) { ++count[i]; }); });
+  std::vector<std::size_t> first(n);
   std::size_t total = m_aux.size();
-  for (const auto& spheres : perCurve) total += spheres.size();
-  m_aux.reserve(total);
-  m_auxVertices.reserve(total);
-  for (const auto& spheres : perCurve) {
-    for (const AuxSphere& a : spheres) {
-      m_aux.push_back(a);
-      m_auxVertices.push_back(xyzr(a.center, a.radius));
-    }
+  for (std::size_t i = 0; i < n; ++i) {
+    first[i] = total;
+    total += count[i];
   }
+  m_aux.resize(total);
+  m_auxVertices.resize(total);
+  parallelFor(n, [&](std::size_t i) {
+    std::size_t at = first[i];
+    forEachSphere(i, [&](const AuxSphere& a) {
+      m_aux[at] = a;
+      m_auxVertices[at] = xyzr(a.center, a.radius);
+      ++at;
+    });
+  });
 }
 
 void EmbreeTraceableScene::addOverlays(const SceneDesc& desc) {

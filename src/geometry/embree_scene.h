@@ -201,12 +201,13 @@ class EmbreeTraceableScene final : public TraceableScene {
   std::vector<GeomInfo> m_geoms;  ///< indexed by geomID
 
   // The lowered buffers of each curve and the split pieces Embree draws for it (curve_split.h;
-  // empty: the lowered ones). Only while building: the geometries keep what hits need.
+  // null: the lowered ones, so that 10^6 unsplit strands do not hold 10^6 empty buffers).
+  // Only while building: the geometries keep what hits need.
   std::vector<CurveBuffers> m_curves;
-  std::vector<CurveBuffers> m_drawn;
+  std::vector<std::unique_ptr<CurveBuffers>> m_drawn;
   /// What Embree draws for curve i (moving curves are drawn as lowered). Only while building.
   const CurveBuffers& tracedCurve(std::size_t i) const {
-    return m_drawn[i].indices.empty() || m_curveInfo[i].moving >= 0 ? m_curves[i] : m_drawn[i];
+    return !m_drawn[i] || m_curveInfo[i].moving >= 0 ? m_curves[i] : *m_drawn[i];
   }
   std::vector<CurveInfo> m_curveInfo;
   std::vector<CurveGroup> m_groups;
