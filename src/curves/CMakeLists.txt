@@ -4,6 +4,7 @@ add_library(ct_curves STATIC
   banded_solve.cpp
   basis_matrices.cpp
   bezier.cpp
+  bezier_segment_curve.cpp
   bspline_curve.cpp
   catmull_rom.cpp
   check.cpp

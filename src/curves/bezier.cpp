@@ -13,7 +13,7 @@ namespace {
 /// on the heap otherwise, so that evaluation of cubics never allocates.
 class Scratch {
  public:
-  explicit Scratch(const std::vector<Vec3>& points) : m_size(points.size()) {
+  explicit Scratch(std::span<const Vec3> points) : m_size(points.size()) {
     if (m_size > m_small.size()) m_large.resize(m_size);
     Vec3* d = data();
     for (std::size_t i = 0; i < m_size; ++i) d[i] = points[i];
@@ -98,7 +98,7 @@ Aabb bezierHullBounds(const std::vector<Vec3>& points) {
   return box;
 }
 
-CurveDerivs evaluateBezier(const std::vector<Vec3>& points, double u) {
+CurveDerivs evaluateBezier(std::span<const Vec3> points, double u) {
   CT_CHECK(!points.empty());
   // After n - k de Casteljau steps the k + 1 remaining points q_0..q_k are the
   // Bezier points of the osculating degree-k piece at u, and

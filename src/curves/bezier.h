@@ -3,6 +3,7 @@
 
 #include "curves/curve.h"
 
+#include <span>
 #include <utility>
 
 namespace ct {
@@ -21,6 +22,6 @@ std::vector<Vec3> bezierHodograph(const std::vector<Vec3>& points);
 /// The control points' bounding box, which contains the curve (convex-hull property).
 Aabb bezierHullBounds(const std::vector<Vec3>& points);
 /// Position and derivatives (with respect to u) up to third order.
-CurveDerivs evaluateBezier(const std::vector<Vec3>& points, double u);
+CurveDerivs evaluateBezier(std::span<const Vec3> points, double u);
 
 }  // namespace ct

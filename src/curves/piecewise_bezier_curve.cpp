@@ -1,6 +1,7 @@
 #include "curves/piecewise_bezier_curve.h"
 
 #include "curves/bezier.h"
+#include "curves/bezier_segment_curve.h"
 #include "curves/check.h"
 
 #include <algorithm>
@@ -152,6 +153,7 @@ std::unique_ptr<Curve> makeBezier(std::vector<Vec3> points, int degree) {
                                    std::to_string(d) + "k+1 points, got " +
                                    std::to_string(count));
   const std::size_t pieceCount = (count - 1) / d;
+  if (pieceCount == 1 && d <= 3) return std::make_unique<BezierSegmentCurve>(points);
   const auto K = static_cast<double>(pieceCount);
 
   std::vector<BezierPiece> pieces(pieceCount);

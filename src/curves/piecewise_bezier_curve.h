@@ -3,7 +3,8 @@
 // Bezier pieces (any degree, each over its own [t0, t1]) plus the data the
 // user gave (control points and their parameters) and, when the construction
 // is one, its native cubic form. Bezier, Hermite, splines, Catmull-Rom and the
-// ballistic trajectory are all built as one of these.
+// ballistic trajectory are all built as one of these (a Bezier of one piece up to
+// degree 3 as the smaller BezierSegmentCurve instead).
 
 #include "curves/curve.h"
 
@@ -54,7 +55,8 @@ class PiecewiseBezierCurve final : public Curve {
 /// A Bezier curve of degree points.size() - 1 over [0, 1] (degree == 0 means
 /// that), or with degree d and k*d + 1 points a piecewise Bezier of k pieces
 /// sharing end points, piece k over [k/K, (k+1)/K]. CurveError("points", ...)
-/// when the count does not fit the degree.
+/// when the count does not fit the degree. A single piece of degree 1 to 3 is a
+/// BezierSegmentCurve, anything else a PiecewiseBezierCurve.
 std::unique_ptr<Curve> makeBezier(std::vector<Vec3> points, int degree = 0);
 
 /// Hermite cubic from end points p0, p1 and end derivatives s0, s1 over [0, 1]

@@ -4,6 +4,7 @@ ct_add_gtest(curves_tests
     analysis_test.cpp
     banded_solve_test.cpp
     basis_matrices_test.cpp
+    bezier_segment_curve_test.cpp
     bezier_test.cpp
     bspline_test.cpp
     catmull_rom_test.cpp
