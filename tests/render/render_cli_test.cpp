@@ -69,5 +69,40 @@ TEST(RenderCli, BadArgumentsFailWithoutWriting) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+/// Runs curvetrace with `args` and returns its standard output ("" when it fails).
+std::string stdoutOf(const std::string& args) {
+  const fs::path out = outDir() / "stdout.txt";
+  const std::string cmd = std::string(CT_CURVETRACE_EXE) + " " + args + " 2>/dev/null >" + out.string();
+  const int status = std::system(cmd.c_str());
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return "";
+  std::ifstream in(out);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(RenderCli, ARenderOfFewRaysDrawsLongSegmentsWholeAndSaysSo) {
+  // A straight segment of length 2 and radius 0.013 asks for ceil(2 / (16 x 0.013)) = 10
+  // pieces: 9 extra. 3x3 pixels at 1 spp trace 9 debug rays, a budget of 0.3 x 9 = 2.7 pieces.
+  const fs::path scene = outDir() / "cli_budget.json";
+  std::ofstream(scene) << R"({
+  "camera": {"type": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0], "height": 2},
+  "film": {"resolution": [3, 3], "spp": 1},
+  "integrator": {"type": "debug"},
+  "curves": [{"type": "bezier", "points": [[-1, 0, 0], [-0.3, 0, 0], [0.3, 0, 0], [1, 0, 0]], "radius": 0.013}]
+})";
+  const std::string png = (outDir() / "budget.png").string();
+  const std::string one = stdoutOf("render " + scene.string() + " -o " + png + " --threads 1");
+  EXPECT_NE(one.find("(1 curve segments, 1 traced,"), std::string::npos) << one;
+  EXPECT_NE(one.find("1 segments drawn whole"), std::string::npos) << one;
+  // 4 frames of a static scene share one build, so its budget is 4 x 9 x 0.3 = 10.8: all 10 pieces.
+  const std::string frames =
+      stdoutOf("render " + scene.string() + " -o " + (outDir() / "budget_%d.png").string() + " --frames 0:3 --threads 1");
+  EXPECT_NE(frames.find("(1 curve segments, 10 traced,"), std::string::npos) << frames;
+  EXPECT_EQ(frames.find("drawn whole"), std::string::npos) << frames;
+  // Without a budget the rule alone decides.
+  const std::string unlimited =
+      stdoutOf("render " + scene.string() + " -o " + png + " --threads 1 --set /geometry/split_pieces_per_ray=0");
+  EXPECT_NE(unlimited.find("(1 curve segments, 10 traced,"), std::string::npos) << unlimited;
+}
+
 }  // namespace
 }  // namespace ct
