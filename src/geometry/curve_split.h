@@ -12,15 +12,15 @@
 //   k     = clamp(max(ceil(L / (lengthRatio * r_max)), ceil(theta / maxTurn)), 1, maxPieces)
 // pieces of equal parameter length.
 //
-// Pieces pay only when enough rays are traced. On 10^6 single-segment strands an extra
-// piece cost about 3 us of build (2 cores) and the full split saved about 1.3 us per
-// traced ray, but splitting only some segments saved little (docs/performance.md,
-// "Seventh session"): a preview of a fur at 1 spp built for 14 s to save 1 s of render.
-// So the scene has a budget of piecesPerRay x the rays the render will trace for its
-// extra pieces (k - 1 per segment), and spends it on the segments that ask for the most
-// pieces: those with k >= k* are split, the others drawn whole, k* the smallest count
-// whose segments fit the budget. The choice depends on the scene and the render only
-// (integer counts), not on the thread count.
+// Pieces pay only when enough rays are traced: a 1 spp preview of 10^6 single-segment
+// strands built for 14.7 s with the full split to save 1 s of render (docs/performance.md,
+// "Seventh session"). So the scene has a budget of piecesPerRay x the rays the render will
+// trace for its extra pieces (k - 1 per segment), and spends it on the segments that ask
+// for the most pieces: those with k >= k* are split, the others drawn whole, k* the
+// smallest count whose segments fit the budget. The choice depends on the scene and the
+// render only (integer counts), not on the thread count. The default, 0.15, had the
+// shortest build + render of the budgets measured (0.02 to 1, and none) on single strands
+// at N = 10^5 and 10^6, 1 and 16 spp.
 
 #include "geometry/curve_buffers.h"
 
@@ -35,7 +35,7 @@ struct CurveSplit {
   double lengthRatio = 16.0;    ///< target piece length in units of the segment's largest radius
   double maxTurnDegrees = 30.0; ///< largest turning of the control polygon per piece
   int maxPieces = 16;           ///< per original segment
-  double piecesPerRay = 0.3;    ///< the budget: extra pieces per expected ray; 0 = no limit
+  double piecesPerRay = 0.15;   ///< the budget: extra pieces per expected ray; 0 = no limit
   double expectedRays = 0.0;    ///< the rays the render will trace; 0 = unknown (no limit)
   /// Segments the rule gives fewer pieces are drawn whole: k* above, set by the scene
   /// build (splitThreshold); 2 = every segment the rule splits.

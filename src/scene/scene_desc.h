@@ -74,7 +74,7 @@ struct GeometryDesc {
   double splitLengthRatio = 16.0;   ///< target piece length, in units of the segment's largest radius
   double splitMaxTurnDegrees = 30.0;
   int splitMaxPieces = 16;          ///< per segment
-  double splitPiecesPerRay = 0.3;   ///< most extra pieces per ray the render traces; 0 = no limit
+  double splitPiecesPerRay = 0.15;  ///< most extra pieces per ray the render traces; 0 = no limit
 };
 
 struct LightDesc {

@@ -87,6 +87,7 @@ TEST(RenderCli, ARenderOfFewRaysDrawsLongSegmentsWholeAndSaysSo) {
   "camera": {"type": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0], "height": 2},
   "film": {"resolution": [3, 3], "spp": 1},
   "integrator": {"type": "debug"},
+  "geometry": {"split_pieces_per_ray": 0.3},
   "curves": [{"type": "bezier", "points": [[-1, 0, 0], [-0.3, 0, 0], [0.3, 0, 0], [1, 0, 0]], "radius": 0.013}]
 })";
   const std::string png = (outDir() / "budget.png").string();
