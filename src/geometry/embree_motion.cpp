@@ -347,7 +347,7 @@ void EmbreeTraceableScene::movingAuxFilter(const RTCFilterFunctionNArguments* ar
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
     const AuxSphere& s = part->aux[RTCHitN_primID(args->hit, n, i)];
-    if (s.axis == Vec3(0.0)) continue;
+    if (s.facing == 0) continue;
     const Affine a = part->at(RTCRayN_time(args->ray, n, i));
     const Vec3 o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i),
                  RTCRayN_org_z(args->ray, n, i));
@@ -355,7 +355,7 @@ void EmbreeTraceableScene::movingAuxFilter(const RTCFilterFunctionNArguments* ar
                  RTCRayN_dir_z(args->ray, n, i));
     const Vec3 x = o + static_cast<double>(RTCRayN_tfar(args->ray, n, i)) * d;
     // As auxSphereFilter: only the outer half of an end cap is a surface.
-    if (glm::dot(x - a.applyPoint(s.center), a.applyVector(s.axis)) < 0.0) args->valid[i] = 0;
+    if (glm::dot(x - a.applyPoint(s.center), a.applyVector(s.axis())) < 0.0) args->valid[i] = 0;
   }
 }
 

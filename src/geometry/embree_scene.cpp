@@ -286,12 +286,12 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
     const Vec3 t0 = safeNormalize(s0.d1), t1 = safeNormalize(s1.d1);
     const double tol = 1e-6 * (maxAbs(s0.p) + b.maxRadius);
     const bool closed = glm::length(s0.p - s1.p) <= tol && glm::dot(t0, t1) > 0.9999;
-    auto add = [&](const SegmentPoint& s, const Vec3& axis, const Vec3& tangent, double param) {
+    auto add = [&](const SegmentPoint& s, int facing, const Vec3& tangent, double param) {
       if (!(s.r > 0.0)) return;
       AuxSphere a;
       a.center = s.p;
       a.radius = s.r;
-      a.axis = axis;
+      a.facing = static_cast<std::int8_t>(facing);
       a.tangent = tangent;
       a.curveIndex = static_cast<std::uint32_t>(i);
       a.param = param;
@@ -300,8 +300,8 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
     };
     // Swept circles end in open rims: hemispheres facing out along the end tangents.
     if (cd.endCaps && !closed) {
-      add(s0, -t0, t0, b.segmentRange.front().t0);
-      add(s1, t1, t1, b.segmentRange.back().t1);
+      add(s0, -1, t0, b.segmentRange.front().t0);
+      add(s1, +1, t1, b.segmentRange.back().t1);
     }
     // At a kink the circles of the two segments are tilted against each other and
     // leave a wedge open on the outside of the bend: a sphere fills it exactly.
@@ -313,7 +313,7 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
       if (glm::dot(ta, tc) > std::cos(1e-3)) continue;
       SegmentPoint joint = a;
       joint.r = std::max(a.r, c.r);
-      add(joint, Vec3(0.0), safeNormalize(ta + tc), b.segmentRange[s].t1);
+      add(joint, 0, safeNormalize(ta + tc), b.segmentRange[s].t1);
     }
   };
   const std::size_t n = m_curves.size();
@@ -615,12 +615,12 @@ void EmbreeTraceableScene::auxSphereFilter(const RTCFilterFunctionNArguments* ar
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
     const AuxSphere& s = spheres[RTCHitN_primID(args->hit, n, i)];
-    if (s.axis == Vec3(0.0)) continue;
+    if (s.facing == 0) continue;
     const Vec3 o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i));
     const Vec3 d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
     const Vec3 x = o + static_cast<double>(RTCRayN_tfar(args->ray, n, i)) * d;
     // End caps are hemispheres: the half inside the tube is not a surface.
-    if (glm::dot(x - s.center, s.axis) < 0.0) args->valid[i] = 0;
+    if (glm::dot(x - s.center, s.axis()) < 0.0) args->valid[i] = 0;
   }
 }
 

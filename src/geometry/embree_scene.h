@@ -63,17 +63,19 @@ class EmbreeTraceableScene final : public TraceableScene {
     std::int32_t moving = -1;  ///< index into m_moving of the curve geometry's part, -1 = static
     std::int32_t instance = -1;  ///< index into m_instances when it moves with others, else -1
   };
-  /// A sphere belonging to a curve: end cap (a hemisphere facing `axis`), kink
-  /// joint or overlay point (full spheres, axis = 0).
+  /// A sphere belonging to a curve: end cap (a hemisphere facing axis()), kink
+  /// joint or overlay point (full spheres, axis() = 0). Two per strand: the fields are
+  /// packed (80 bytes; a separate axis vector made it 112, 64 MB more for 10^6 strands).
   struct AuxSphere {
     Vec3 center{0.0};
     double radius = 0.0;
-    Vec3 axis{0.0};
-    Vec3 tangent{0.0};  ///< curve tangent for caps and joints
-    std::uint32_t curveIndex = 0;
+    Vec3 tangent{0.0};  ///< unit curve tangent for caps and joints
     double param = 0.0;
+    std::uint32_t curveIndex = 0;
     int material = 0;
+    std::int8_t facing = 0;  ///< caps: -1 (start, facing back along the tangent) or +1 (end); else 0
     bool overlay = false;
+    Vec3 axis() const { return static_cast<double>(facing) * tangent; }
   };
   /// Static curves of one Embree curve type, drawn as one geometry: one geometry for
   /// 10^5 strands builds and traces 1.2-1.7x faster than 10^5 geometries (docs/performance.md).
