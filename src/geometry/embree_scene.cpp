@@ -13,6 +13,7 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <malloc.h>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -148,16 +149,21 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   gatherMotionInstances(desc);
   splitMovingGeometry(desc);
   for (std::size_t i = 0; i < m_curves.size(); ++i) {
-    m_stats.curveSegments += m_curves[i].segmentCount();
-    m_stats.tracedSegments += tracedCurve(i).segmentCount();
+    const StagedCurve& sc = staged(i);
+    m_stats.curveSegments += sc.staged ? sc.lowered : m_curves[i]->segmentCount();
+    m_stats.tracedSegments += sc.staged ? sc.segments : tracedCurve(i).segmentCount();
   }
   commitGeometries();
   commitMovingGeometries();
   commitMotionInstanceParts(desc);
   // The geometries hold everything hits need from here on (move-assigned temporaries: the
   // storage goes too, which `= {}` would keep).
-  m_curves = std::vector<CurveBuffers>();
+  m_curves = std::vector<std::unique_ptr<CurveBuffers>>();
   m_drawn = std::vector<std::unique_ptr<CurveBuffers>>();
+  m_staged = std::vector<StagedBlock>();
+  // Hand the freed build buffers back before Embree allocates the BVH (its memory does not
+  // come from malloc's free lists): 10^6 strands peak 76 MiB lower, for 15 ms.
+  malloc_trim(0);
   const auto bvhStart = std::chrono::steady_clock::now();
   m_stats.lowerSeconds = std::chrono::duration<double>(bvhStart - start).count();
   commitMotionInstances();  // their scenes' BVHs first: an instance needs a committed scene
@@ -202,39 +208,58 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
   m_curves.resize(n);
   m_curveInfo.resize(n);
   m_drawn.resize(n);
-  std::vector<std::optional<std::string>> warnings(n);
+  // Blocks of curves, each handled by one thread in curve order; the size only changes how
+  // the work is cut, not the result.
+  m_blockSize = std::clamp<std::size_t>(n / 64, 256, 4096);
+  const std::size_t blocks = (n + m_blockSize - 1) / m_blockSize;
+  m_staged.assign(blocks, StagedBlock{});
+  auto forBlocks = [&](const std::function<void(std::size_t, std::size_t, std::size_t)>& body) {
+    parallelFor(blocks, [&](std::size_t j) { body(j, j * m_blockSize, std::min(n, (j + 1) * m_blockSize)); });
+  };
+  auto plain = [&](std::size_t i) { return !desc.curves[i].motion && !desc.curves[i].overlay.enabled; };
+
+  // The warnings of each block's curves (few: a list per block, not a slot per curve).
+  std::vector<std::vector<std::pair<std::size_t, std::string>>> warnings(blocks);
   const CameraDesc camera = cameraAt(desc.camera, shutterInterval(desc).lo);  // a camera on a path: this frame's
-  auto lowerOne = [&](std::size_t i) {
+  // The buffers Embree is handed for curve i, before splitting; with its warning, if any,
+  // added to block j's list when asked.
+  auto lowerOne = [&](std::size_t i, std::size_t j, bool withWarning) {
     const auto index = static_cast<std::uint32_t>(i);
-    m_curves[i] = lowerCurve(desc.curves[i], index);
-    warnings[i] = radiusCurvatureWarning(desc.curves[i], index);
-    const CurveBuffers& b = m_curves[i];
-    if (!warnings[i] && b.tolerance > 0.0 && b.maxError > 1.5 * b.tolerance) {
-      std::ostringstream msg;
-      msg << curveLabel(desc.curves[i], index) << ": the Bezier conversion stopped at a deviation of "
-          << b.maxError << ", above the tolerance " << b.tolerance << " (refinement limit reached)";
-      warnings[i] = msg.str();
+    CurveBuffers b = lowerCurve(desc.curves[i], index);
+    if (withWarning) {
+      std::optional<std::string> w = radiusCurvatureWarning(desc.curves[i], index);
+      if (!w && b.tolerance > 0.0 && b.maxError > 1.5 * b.tolerance) {
+        std::ostringstream msg;
+        msg << curveLabel(desc.curves[i], index) << ": the Bezier conversion stopped at a deviation of "
+            << b.maxError << ", above the tolerance " << b.tolerance << " (refinement limit reached)";
+        w = msg.str();
+      }
+      if (w) warnings[j].emplace_back(i, std::move(*w));
     }
     CurveInfo& info = m_curveInfo[i];
     info.material = desc.curves[i].material;
-    if (m_curves[i].style == CurveStyle::Flat) {
-      info.tessellationRate = prepareFlatCurve(m_curves[i], camera, options.imageHeight);
-    }
+    if (b.style == CurveStyle::Flat) info.tessellationRate = prepareFlatCurve(b, camera, options.imageHeight);
+    return b;
   };
-  // Curves are independent; the result does not depend on the order or thread count.
-  parallelFor(n, lowerOne);
 
   // Long segments are drawn as shorter exact pieces: Embree traces them much faster, but
-  // only as many as the rays of the render pay for (curve_split.h).
+  // only as many as the rays of the render pay for (curve_split.h). The budget needs the
+  // whole scene's piece counts first: plain curves are lowered twice (cheaper than holding
+  // them all), the others once and kept.
   CurveSplit split = options.split;
   if (split.enabled && split.maxPieces > 1 && split.piecesPerRay > 0.0 && split.expectedRays > 0.0) {
-    // A histogram per block of curves, summed (integers: the same on any thread count).
-    constexpr std::size_t block = 4096;
+    // A histogram per block, summed (integers: the same on any thread count).
     const auto bins = static_cast<std::size_t>(split.maxPieces) + 1;
-    std::vector<PieceHistogram> wanted((n + block - 1) / block, PieceHistogram(bins, 0));
-    parallelFor(wanted.size(), [&](std::size_t j) {
-      const std::size_t end = std::min(n, (j + 1) * block);
-      for (std::size_t i = j * block; i < end; ++i) countWantedPieces(m_curves[i], split, wanted[j]);
+    std::vector<PieceHistogram> wanted(blocks, PieceHistogram(bins, 0));
+    forBlocks([&](std::size_t j, std::size_t from, std::size_t to) {
+      for (std::size_t i = from; i < to; ++i) {
+        if (plain(i)) {
+          countWantedPieces(lowerOne(i, j, false), split, wanted[j]);
+        } else {
+          m_curves[i] = std::make_unique<CurveBuffers>(lowerOne(i, j, true));
+          countWantedPieces(*m_curves[i], split, wanted[j]);
+        }
+      }
     });
     PieceHistogram total(bins, 0);
     for (const PieceHistogram& h : wanted) {
@@ -246,18 +271,75 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
       if (static_cast<int>(k) < split.splitFrom) m_stats.unsplitSegments += total[k];
     }
   }
-  parallelFor(n, [&](std::size_t i) {
-    CurveBuffers pieces = splitForTracing(m_curves[i], split);
-    if (pieces.segmentCount() == 0) return;
-    if (pieces.style == CurveStyle::Flat) {
-      m_curveInfo[i].drawnRate = flatTessellationRate(pieces, camera, options.imageHeight);
+
+  forBlocks([&](std::size_t j, std::size_t from, std::size_t to) {
+    StagedBlock& block = m_staged[j];
+    block.curves.resize(to - from);
+    for (std::size_t i = from; i < to; ++i) {
+      const bool isPlain = plain(i);
+      if (!m_curves[i] && !isPlain) m_curves[i] = std::make_unique<CurveBuffers>(lowerOne(i, j, true));
+      CurveBuffers lowered = isPlain ? lowerOne(i, j, true) : CurveBuffers{};
+      const CurveBuffers& b = isPlain ? lowered : *m_curves[i];
+      CurveBuffers pieces = splitForTracing(b, split);
+      if (pieces.segmentCount() > 0 && pieces.style == CurveStyle::Flat) {
+        m_curveInfo[i].drawnRate = flatTessellationRate(pieces, camera, options.imageHeight);
+      }
+      if (!isPlain) {
+        if (pieces.segmentCount() > 0) m_drawn[i] = std::make_unique<CurveBuffers>(std::move(pieces));
+        continue;
+      }
+      // Into the block's part of this curve type, as commitCurveGroups would merge it.
+      StagedCurve& at = block.curves[i - from];
+      at.staged = true;
+      at.lowered = static_cast<std::uint32_t>(b.segmentCount());
+      at.sphere = static_cast<std::uint32_t>(block.spheres.size());
+      forEachCurveSphere(b, desc.curves[i], static_cast<std::uint32_t>(i),
+                         [&](const AuxSphere& a) { block.spheres.push_back(a); });
+      at.spheres = static_cast<std::uint32_t>(block.spheres.size()) - at.sphere;
+      const CurveBuffers& traced = pieces.segmentCount() > 0 ? pieces : b;
+      if (traced.segmentCount() == 0) continue;
+      const int rate = traced.style != CurveStyle::Flat ? 0
+                       : pieces.segmentCount() > 0  ? m_curveInfo[i].drawnRate
+                                                    : m_curveInfo[i].tessellationRate;
+      std::size_t k = 0;
+      while (k < block.parts.size() && !(block.parts[k].basis == traced.basis && block.parts[k].style == traced.style &&
+                                         block.partRates[k] == rate)) {
+        ++k;
+      }
+      if (k == block.parts.size()) {
+        block.parts.push_back(emptyLike(traced));
+        block.partRates.push_back(rate);
+      }
+      CurveBuffers& part = block.parts[k];
+      part.minRadius = std::min(part.minRadius, traced.minRadius);
+      part.maxRadius = std::max(part.maxRadius, traced.maxRadius);
+      at.part = static_cast<std::uint32_t>(k);
+      at.vertex = static_cast<std::uint32_t>(part.vertices.size());
+      at.vertices = static_cast<std::uint32_t>(traced.vertices.size());
+      at.segment = static_cast<std::uint32_t>(part.indices.size());
+      at.segments = static_cast<std::uint32_t>(traced.segmentCount());
+      part.vertices.insert(part.vertices.end(), traced.vertices.begin(), traced.vertices.end());
+      part.tangents.insert(part.tangents.end(), traced.tangents.begin(), traced.tangents.end());
+      part.normals.insert(part.normals.end(), traced.normals.begin(), traced.normals.end());
+      for (std::uint32_t first : traced.indices) part.indices.push_back(at.vertex + first);
+      part.flags.insert(part.flags.end(), traced.flags.begin(), traced.flags.end());
+      part.segmentRange.insert(part.segmentRange.end(), traced.segmentRange.begin(), traced.segmentRange.end());
     }
-    m_drawn[i] = std::make_unique<CurveBuffers>(std::move(pieces));
+    // Grown by doubling: give the slack back.
+    for (CurveBuffers& part : block.parts) {
+      for (auto* v : {&part.vertices, &part.tangents, &part.normals}) v->shrink_to_fit();
+      part.indices.shrink_to_fit();
+      part.flags.shrink_to_fit();
+      part.segmentRange.shrink_to_fit();
+    }
+    block.spheres.shrink_to_fit();
   });
-  // Warnings in curve order, one per curve at most.
+  // Warnings in curve order, one per curve at most (a block's non-plain curves may have
+  // been lowered, and warned about, in the budget's pass).
   if (warn) {
-    for (const auto& w : warnings) {
-      if (w) warn(*w);
+    for (auto& list : warnings) {
+      std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (const auto& [curve, message] : list) warn(message);
     }
   }
 }
@@ -271,54 +353,62 @@ void EmbreeTraceableScene::parallelFor(std::size_t n, const std::function<void(s
   arena.execute([&] { tbb::parallel_for(std::size_t{0}, n, body); });
 }
 
-void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
-  // Each curve's spheres are found on its own (in parallel), counted first and then written
-  // straight to their places in curve order: per-curve lists held 10^6 strands' caps twice.
-  auto forEachSphere = [&](std::size_t i, auto&& emit) {
-    const CurveBuffers& b = m_curves[i];
-    // Embree's round linear curves already have spheres at both ends and at the
-    // joints (given the neighbour flags); they cannot be drawn open.
-    if (b.style != CurveStyle::Round || b.segmentCount() == 0 || b.basis == CurveBasis::Linear) return;
-    const CurveDesc& cd = desc.curves[i];
-    const std::size_t m = b.segmentCount();
-    const SegmentPoint s0 = evaluateSegment(b, 0, 0.0);
-    const SegmentPoint s1 = evaluateSegment(b, m - 1, 1.0);
-    const Vec3 t0 = safeNormalize(s0.d1), t1 = safeNormalize(s1.d1);
-    const double tol = 1e-6 * (maxAbs(s0.p) + b.maxRadius);
-    const bool closed = glm::length(s0.p - s1.p) <= tol && glm::dot(t0, t1) > 0.9999;
-    auto add = [&](const SegmentPoint& s, int facing, const Vec3& tangent, double param) {
-      if (!(s.r > 0.0)) return;
-      AuxSphere a;
-      a.center = s.p;
-      a.radius = s.r;
-      a.facing = static_cast<std::int8_t>(facing);
-      a.tangent = tangent;
-      a.curveIndex = static_cast<std::uint32_t>(i);
-      a.param = param;
-      a.material = cd.material;
-      emit(a);
-    };
-    // Swept circles end in open rims: hemispheres facing out along the end tangents.
-    if (cd.endCaps && !closed) {
-      add(s0, -1, t0, b.segmentRange.front().t0);
-      add(s1, +1, t1, b.segmentRange.back().t1);
-    }
-    // At a kink the circles of the two segments are tilted against each other and
-    // leave a wedge open on the outside of the bend: a sphere fills it exactly.
-    for (std::size_t s = 0; s + 1 < m; ++s) {
-      const SegmentPoint a = evaluateSegment(b, s, 1.0);
-      const SegmentPoint c = evaluateSegment(b, s + 1, 0.0);
-      if (glm::length(a.p - c.p) > tol) continue;
-      const Vec3 ta = safeNormalize(a.d1), tc = safeNormalize(c.d1);
-      if (glm::dot(ta, tc) > std::cos(1e-3)) continue;
-      SegmentPoint joint = a;
-      joint.r = std::max(a.r, c.r);
-      add(joint, 0, safeNormalize(ta + tc), b.segmentRange[s].t1);
-    }
+template <class Emit>
+void EmbreeTraceableScene::forEachCurveSphere(const CurveBuffers& b, const CurveDesc& cd, std::uint32_t index,
+                                              Emit&& emit) {
+  // Embree's round linear curves already have spheres at both ends and at the
+  // joints (given the neighbour flags); they cannot be drawn open.
+  if (b.style != CurveStyle::Round || b.segmentCount() == 0 || b.basis == CurveBasis::Linear) return;
+  const std::size_t m = b.segmentCount();
+  const SegmentPoint s0 = evaluateSegment(b, 0, 0.0);
+  const SegmentPoint s1 = evaluateSegment(b, m - 1, 1.0);
+  const Vec3 t0 = safeNormalize(s0.d1), t1 = safeNormalize(s1.d1);
+  const double tol = 1e-6 * (maxAbs(s0.p) + b.maxRadius);
+  const bool closed = glm::length(s0.p - s1.p) <= tol && glm::dot(t0, t1) > 0.9999;
+  auto add = [&](const SegmentPoint& s, int facing, const Vec3& tangent, double param) {
+    if (!(s.r > 0.0)) return;
+    AuxSphere a;
+    a.center = s.p;
+    a.radius = s.r;
+    a.facing = static_cast<std::int8_t>(facing);
+    a.tangent = tangent;
+    a.curveIndex = index;
+    a.param = param;
+    a.material = cd.material;
+    emit(a);
   };
+  // Swept circles end in open rims: hemispheres facing out along the end tangents.
+  if (cd.endCaps && !closed) {
+    add(s0, -1, t0, b.segmentRange.front().t0);
+    add(s1, +1, t1, b.segmentRange.back().t1);
+  }
+  // At a kink the circles of the two segments are tilted against each other and
+  // leave a wedge open on the outside of the bend: a sphere fills it exactly.
+  for (std::size_t s = 0; s + 1 < m; ++s) {
+    const SegmentPoint a = evaluateSegment(b, s, 1.0);
+    const SegmentPoint c = evaluateSegment(b, s + 1, 0.0);
+    if (glm::length(a.p - c.p) > tol) continue;
+    const Vec3 ta = safeNormalize(a.d1), tc = safeNormalize(c.d1);
+    if (glm::dot(ta, tc) > std::cos(1e-3)) continue;
+    SegmentPoint joint = a;
+    joint.r = std::max(a.r, c.r);
+    add(joint, 0, safeNormalize(ta + tc), b.segmentRange[s].t1);
+  }
+}
+
+void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
+  // Each curve's spheres are found on its own (in parallel; staged curves' already were),
+  // counted first and then written straight to their places in curve order.
   const std::size_t n = m_curves.size();
   std::vector<std::uint32_t> count(n, 0);
-  parallelFor(n, [&](std::size_t i) { forEachSphere(i, [&](const AuxSphere&) { ++count[i]; }); });
+  parallelFor(n, [&](std::size_t i) {
+    if (staged(i).staged) {
+      count[i] = staged(i).spheres;
+    } else {
+      forEachCurveSphere(*m_curves[i], desc.curves[i], static_cast<std::uint32_t>(i),
+                         [&](const AuxSphere&) { ++count[i]; });
+    }
+  });
   std::vector<std::size_t> first(n);
   std::size_t total = m_aux.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -329,18 +419,26 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
   m_auxVertices.resize(total);
   parallelFor(n, [&](std::size_t i) {
     std::size_t at = first[i];
-    forEachSphere(i, [&](const AuxSphere& a) {
+    auto put = [&](const AuxSphere& a) {
       m_aux[at] = a;
       m_auxVertices[at] = xyzr(a.center, a.radius);
       ++at;
-    });
+    };
+    if (const StagedCurve& sc = staged(i); sc.staged) {
+      const std::vector<AuxSphere>& spheres = m_staged[i / m_blockSize].spheres;
+      for (std::uint32_t k = 0; k < sc.spheres; ++k) put(spheres[sc.sphere + k]);
+    } else {
+      forEachCurveSphere(*m_curves[i], desc.curves[i], static_cast<std::uint32_t>(i), put);
+    }
   });
+  for (StagedBlock& block : m_staged) block.spheres = std::vector<AuxSphere>();
 }
 
 void EmbreeTraceableScene::addOverlays(const SceneDesc& desc) {
   OverlayGeometry og;
   for (std::size_t i = 0; i < desc.curves.size(); ++i) {
-    appendOverlay(desc.curves[i], static_cast<std::uint32_t>(i), m_curves[i].maxRadius, og);
+    // Staged curves have no overlay (that is what keeps them plain).
+    if (m_curves[i]) appendOverlay(desc.curves[i], static_cast<std::uint32_t>(i), m_curves[i]->maxRadius, og);
   }
   auto addSphere = [&](const Vec3& c, double r, std::uint32_t curve, double param, int material) {
     AuxSphere a;
@@ -524,13 +622,35 @@ void EmbreeTraceableScene::commitCurveGroups() {
     std::size_t vertices = 0, segments = 0;
     bool tangents = false, normals = false, flags = false;
   };
+  // What curve i contributes: a range of the arrays of its traced buffers, or of its
+  // staged block's part (lowerCurves), with the radius bounds and flat rate that go with it.
+  struct Source {
+    const CurveBuffers* b = nullptr;
+    std::size_t vertex = 0, vertices = 0, segment = 0, segments = 0;
+    int rate = 0;
+  };
+  auto sourceOf = [&](std::size_t i) {
+    Source src;
+    if (const StagedCurve& sc = staged(i); sc.staged) {
+      if (sc.segments == 0) return src;
+      const StagedBlock& block = m_staged[i / m_blockSize];
+      src = {&block.parts[sc.part], sc.vertex, sc.vertices, sc.segment, sc.segments, block.partRates[sc.part]};
+      return src;
+    }
+    const CurveBuffers& b = tracedCurve(i);
+    const CurveInfo& info = m_curveInfo[i];
+    src = {&b, 0, b.vertices.size(), 0, b.segmentCount(), 0};
+    if (b.style == CurveStyle::Flat) src.rate = &b == m_curves[i].get() ? info.tessellationRate : info.drawnRate;
+    return src;
+  };
   std::vector<Slot> slots(m_curves.size());
   std::vector<GroupSize> sizes;
   for (std::size_t i = 0; i < m_curves.size(); ++i) {
-    const CurveBuffers& b = tracedCurve(i);
-    if (b.segmentCount() == 0) continue;
+    const Source src = sourceOf(i);
+    if (src.segments == 0) continue;
+    const CurveBuffers& b = *src.b;
     const CurveInfo& info = m_curveInfo[i];
-    const int rate = b.style != CurveStyle::Flat ? 0 : &b == &m_curves[i] ? info.tessellationRate : info.drawnRate;
+    const int rate = src.rate;
     if (info.moving >= 0) {
       MovingPart& part = *m_moving[static_cast<std::size_t>(info.moving)];
       part.curve = b;
@@ -559,8 +679,8 @@ void EmbreeTraceableScene::commitCurveGroups() {
     CT_CHECK(size.tangents == !b.tangents.empty() && size.normals == !b.normals.empty() &&
              size.flags == !b.flags.empty());
     slots[i] = {true, gi, size.vertices, size.segments};
-    size.vertices += b.vertices.size();
-    size.segments += b.segmentCount();
+    size.vertices += src.vertices;
+    size.segments += src.segments;
     CurveBuffers& d = m_groups[gi].drawn;
     d.minRadius = std::min(d.minRadius, b.minRadius);
     d.maxRadius = std::max(d.maxRadius, b.maxRadius);
@@ -581,19 +701,25 @@ void EmbreeTraceableScene::commitCurveGroups() {
   parallelFor(m_curves.size(), [&](std::size_t i) {
     const Slot& at = slots[i];
     if (!at.used) return;
-    const CurveBuffers& b = tracedCurve(i);
+    const Source src = sourceOf(i);
+    const CurveBuffers& b = *src.b;
     CurveGroup& g = m_groups[at.group];
     CurveBuffers& d = g.drawn;
-    std::copy(b.vertices.begin(), b.vertices.end(), d.vertices.begin() + static_cast<std::ptrdiff_t>(at.vertex));
-    std::copy(b.tangents.begin(), b.tangents.end(), d.tangents.begin() + static_cast<std::ptrdiff_t>(at.vertex));
-    std::copy(b.normals.begin(), b.normals.end(), d.normals.begin() + static_cast<std::ptrdiff_t>(at.vertex));
+    auto copyRange = [](const auto& from, std::size_t first, std::size_t count, auto& to, std::size_t at) {
+      if (from.empty()) return;
+      std::copy_n(from.begin() + static_cast<std::ptrdiff_t>(first), count, to.begin() + static_cast<std::ptrdiff_t>(at));
+    };
+    copyRange(b.vertices, src.vertex, src.vertices, d.vertices, at.vertex);
+    copyRange(b.tangents, src.vertex, src.vertices, d.tangents, at.vertex);
+    copyRange(b.normals, src.vertex, src.vertices, d.normals, at.vertex);
     const auto segment = static_cast<std::ptrdiff_t>(at.segment);
-    const auto base = static_cast<std::uint32_t>(at.vertex);
-    std::transform(b.indices.begin(), b.indices.end(), d.indices.begin() + segment,
-                   [base](std::uint32_t first) { return base + first; });
-    std::copy(b.flags.begin(), b.flags.end(), d.flags.begin() + segment);
-    std::copy(b.segmentRange.begin(), b.segmentRange.end(), d.segmentRange.begin() + segment);
-    std::fill_n(g.curveOf.begin() + segment, b.segmentCount(), static_cast<std::uint32_t>(i));
+    const auto shift = static_cast<std::uint32_t>(at.vertex) - static_cast<std::uint32_t>(src.vertex);
+    std::transform(b.indices.begin() + static_cast<std::ptrdiff_t>(src.segment),
+                   b.indices.begin() + static_cast<std::ptrdiff_t>(src.segment + src.segments),
+                   d.indices.begin() + segment, [shift](std::uint32_t first) { return first + shift; });
+    copyRange(b.flags, src.segment, src.segments, d.flags, at.segment);
+    copyRange(b.segmentRange, src.segment, src.segments, d.segmentRange, at.segment);
+    std::fill_n(g.curveOf.begin() + segment, src.segments, static_cast<std::uint32_t>(i));
   });
   for (std::size_t gi = 0; gi < m_groups.size(); ++gi) {
     const CurveGroup& group = m_groups[gi];

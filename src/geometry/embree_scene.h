@@ -204,13 +204,42 @@ class EmbreeTraceableScene final : public TraceableScene {
 
   // The lowered buffers of each curve and the split pieces Embree draws for it (curve_split.h;
   // null: the lowered ones, so that 10^6 unsplit strands do not hold 10^6 empty buffers).
-  // Only while building: the geometries keep what hits need.
-  std::vector<CurveBuffers> m_curves;
+  // Only while building, and only for curves that are not staged (below): the geometries
+  // keep what hits need.
+  std::vector<std::unique_ptr<CurveBuffers>> m_curves;
   std::vector<std::unique_ptr<CurveBuffers>> m_drawn;
-  /// What Embree draws for curve i (moving curves are drawn as lowered). Only while building.
+  /// What Embree draws for curve i (moving curves are drawn as lowered); not for staged curves.
   const CurveBuffers& tracedCurve(std::size_t i) const {
-    return !m_drawn[i] || m_curveInfo[i].moving >= 0 ? m_curves[i] : *m_drawn[i];
+    return !m_drawn[i] || m_curveInfo[i].moving >= 0 ? *m_curves[i] : *m_drawn[i];
   }
+
+  // Staging. A plain curve (static, without overlay) is needed after lowering only for its
+  // end caps and joints and for its place in a merged geometry, so it is lowered, split and
+  // capped in a block of curves by one thread, straight into the block's packed buffers.
+  // 10^6 strands then never hold 10^6 lowered buffers (352 bytes each) at once; the packed
+  // data is what the merged geometries copy, in curve order, so nothing else changes.
+  struct StagedCurve {
+    bool staged = false;
+    std::uint32_t part = 0;                   ///< index into StagedBlock::parts
+    std::uint32_t vertex = 0, vertices = 0;   ///< its range in the part's vertex arrays
+    std::uint32_t segment = 0, segments = 0;  ///< its range in the part's segment arrays
+    std::uint32_t sphere = 0, spheres = 0;    ///< its range in StagedBlock::spheres
+    std::uint32_t lowered = 0;                ///< segments as lowered (before splitting)
+  };
+  struct StagedBlock {
+    std::vector<CurveBuffers> parts;  ///< one per curve type met in the block
+    std::vector<int> partRates;       ///< flat tessellation rate of each part
+    std::vector<StagedCurve> curves;  ///< one per curve of the block, in order
+    std::vector<AuxSphere> spheres;   ///< the staged curves' caps and joints, in curve order
+  };
+  std::size_t m_blockSize = 1;
+  std::vector<StagedBlock> m_staged;
+  const StagedCurve& staged(std::size_t i) const {
+    return m_staged[i / m_blockSize].curves[i % m_blockSize];
+  }
+  /// emit(AuxSphere) for each end cap and kink joint of curve `index`, lowered as b.
+  template <class Emit>
+  static void forEachCurveSphere(const CurveBuffers& b, const CurveDesc& cd, std::uint32_t index, Emit&& emit);
   std::vector<CurveInfo> m_curveInfo;
   std::vector<CurveGroup> m_groups;
   std::size_t m_movingCurveCount = 0;

@@ -417,6 +417,61 @@ TEST(EmbreeScene, RadiusWarningFiresOnceForTheThickCurveAndNamesIt) {
   EXPECT_NE(built.warnings[0].find("radius of curvature"), std::string::npos) << built.warnings[0];
 }
 
+TEST(EmbreeScene, ManyCurvesOfMixedKindsKeepTheirIndicesCapsAndWarningsInOrder) {
+  // 1000 curves, several build blocks: plain straight tubes (merged through the staging
+  // blocks), every tenth with an overlay that draws nothing (not plain: built one by one),
+  // and every 97th a fat arc far behind that warns. Whole and split, 1 and 2 threads.
+  auto scene = [](double piecesPerRay) {
+    std::vector<CurveDesc> curves;
+    for (int k = 0; k < 1000; ++k) {
+      const double y = 0.02 * k;
+      CurveDesc c = k % 97 == 5
+                        ? curveDesc(makeBezier({{-0.5, y, -10}, {-0.5, y + 0.6, -10}, {0.5, y + 0.6, -10}, {0.5, y, -10}}),
+                                    0.3, Shape::Round, "fat_" + std::to_string(k))
+                        : curveDesc(makeBezier({{-1, y, 0}, {-1.0 / 3, y, 0}, {1.0 / 3, y, 0}, {1, y, 0}}), 0.005);
+      if (k % 10 == 0) {  // fat_490 too: its warning comes from another pass than its neighbours
+        c.overlay.enabled = true;
+        c.overlay.points = false;
+        c.overlay.polygon = false;
+      }
+      curves.push_back(std::move(c));
+    }
+    SceneDesc desc = sceneWith(std::move(curves));
+    desc.film.width = desc.film.height = 8;
+    desc.film.spp = 1;
+    desc.geometry.splitPiecesPerRay = piecesPerRay;
+    return desc;
+  };
+  for (double perRay : {0.15, 0.0}) {  // 64 x 3 rays pay for no piece; 0: no budget
+    const SceneDesc desc = scene(perRay);
+    for (int threads : {1, 2}) {
+      const auto built = build(desc, geometryOptionsFor(desc, threads));
+      const std::size_t straight = 1000 - 11;
+      // Split: 2 / (16 x 0.005) = 25 pieces, at most 16, per tube; 180 / 30 = 6 per arc.
+      EXPECT_EQ(built.scene->stats().tracedSegments, perRay > 0.0 ? 1000u : 6u * 11u + 16u * straight);
+      std::vector<std::string> expected;
+      for (int k = 5; k < 1000; k += 97) expected.push_back("fat_" + std::to_string(k));
+      ASSERT_EQ(built.warnings.size(), expected.size());
+      for (std::size_t w = 0; w < expected.size(); ++w) {
+        EXPECT_NE(built.warnings[w].find("'" + expected[w] + "'"), std::string::npos) << built.warnings[w];
+      }
+      for (int k = 0; k < 1000; ++k) {
+        if (k % 97 == 5) continue;
+        const float y = 0.02f * static_cast<float>(k);
+        SurfaceHit hit;
+        ASSERT_TRUE(built.scene->intersect(ray({0.3f, y, 5.0f}, {0, 0, -1}), hit)) << k;
+        EXPECT_EQ(hit.curveIndex, static_cast<std::uint32_t>(k));
+        EXPECT_NEAR(hit.distance, 5.0 - 0.005, 1e-5);
+        EXPECT_NEAR(hit.curveParam, 0.65, 1e-4);  // x = 0.3 on the evenly spaced straight Bezier
+        // Past the end of the tube only its cap is there.
+        ASSERT_TRUE(built.scene->intersect(ray({1.003f, y, 5.0f}, {0, 0, -1}), hit)) << k;
+        EXPECT_EQ(hit.curveIndex, static_cast<std::uint32_t>(k));
+        EXPECT_DOUBLE_EQ(hit.curveParam, 1.0);
+      }
+    }
+  }
+}
+
 TEST(EmbreeScene, BadInputThrowsNamingTheCurve) {
   CurveDesc c = curveDesc(test::straightBezier(), 0.1, Shape::Round, "broken");
   c.radius = {RadiusSpec::Kind::Taper, {0.1}};
