@@ -302,15 +302,12 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
                        : pieces.segmentCount() > 0  ? m_curveInfo[i].drawnRate
                                                     : m_curveInfo[i].tessellationRate;
       std::size_t k = 0;
-      while (k < block.parts.size() && !(block.parts[k].basis == traced.basis && block.parts[k].style == traced.style &&
-                                         block.partRates[k] == rate)) {
+      while (k < block.parts.size() && !(block.parts[k].buffers.basis == traced.basis &&
+                                         block.parts[k].buffers.style == traced.style && block.parts[k].rate == rate)) {
         ++k;
       }
-      if (k == block.parts.size()) {
-        block.parts.push_back(emptyLike(traced));
-        block.partRates.push_back(rate);
-      }
-      CurveBuffers& part = block.parts[k];
+      if (k == block.parts.size()) block.parts.push_back({emptyLike(traced), rate});
+      CurveBuffers& part = block.parts[k].buffers;
       part.minRadius = std::min(part.minRadius, traced.minRadius);
       part.maxRadius = std::max(part.maxRadius, traced.maxRadius);
       at.part = static_cast<std::uint32_t>(k);
@@ -326,7 +323,8 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
       part.segmentRange.insert(part.segmentRange.end(), traced.segmentRange.begin(), traced.segmentRange.end());
     }
     // Grown by doubling: give the slack back.
-    for (CurveBuffers& part : block.parts) {
+    for (StagedPart& p : block.parts) {
+      CurveBuffers& part = p.buffers;
       for (auto* v : {&part.vertices, &part.tangents, &part.normals}) v->shrink_to_fit();
       part.indices.shrink_to_fit();
       part.flags.shrink_to_fit();
@@ -634,7 +632,8 @@ void EmbreeTraceableScene::commitCurveGroups() {
     if (const StagedCurve& sc = staged(i); sc.staged) {
       if (sc.segments == 0) return src;
       const StagedBlock& block = m_staged[i / m_blockSize];
-      src = {&block.parts[sc.part], sc.vertex, sc.vertices, sc.segment, sc.segments, block.partRates[sc.part]};
+      const StagedPart& part = block.parts[sc.part];
+      src = {&part.buffers, sc.vertex, sc.vertices, sc.segment, sc.segments, part.rate};
       return src;
     }
     const CurveBuffers& b = tracedCurve(i);

@@ -226,9 +226,13 @@ class EmbreeTraceableScene final : public TraceableScene {
     std::uint32_t sphere = 0, spheres = 0;    ///< its range in StagedBlock::spheres
     std::uint32_t lowered = 0;                ///< segments as lowered (before splitting)
   };
+  /// The block's curves of one Embree curve type: what a CurveGroup gathers from each block.
+  struct StagedPart {
+    CurveBuffers buffers;
+    int rate = 0;  ///< flat tessellation rate (0 unless flat)
+  };
   struct StagedBlock {
-    std::vector<CurveBuffers> parts;  ///< one per curve type met in the block
-    std::vector<int> partRates;       ///< flat tessellation rate of each part
+    std::vector<StagedPart> parts;    ///< one per curve type met in the block
     std::vector<StagedCurve> curves;  ///< one per curve of the block, in order
     std::vector<AuxSphere> spheres;   ///< the staged curves' caps and joints, in curve order
   };
