@@ -3,7 +3,7 @@
 //   strand_bench [--quick] [--json OUT] [--sizes 1000,10000,...] [--variant single|multi|all]
 //                [--shape round|flat|all] [--res 512] [--spp 1] [--path-spp 1] [--threads 0]
 //                [--seed 1] [--raw full|basic|none] [--no-split] [--split-ratio K]
-//                [--split-per-ray P] [--scaling]
+//                [--split-per-ray P] [--split-refine P] [--scaling]
 //                [--ratio-threads 1] [--raw-only NAME,NAME...]
 //   strand_bench --write-scene FILE --variant single|multi --n N --shape round|flat
 //                [--res 512] [--spp 1] [--seed 1]
@@ -76,6 +76,9 @@ struct Options {
   bool split = true;
   double splitRatio = CurveSplit{}.lengthRatio;
   double splitPerRay = CurveSplit{}.piecesPerRay;  ///< the ray budget of the split (0: none)
+  /// The refinement's budget (0: the ratio as given); like a scene file, an explicit
+  /// --split-ratio turns it off unless --split-refine is given too.
+  double splitRefine = CurveSplit{}.refinePiecesPerRay;
   bool scaling = false;
   int ratioThreads = 1;
   bool noCaps = false;  ///< experiment: curves without end caps
@@ -94,6 +97,7 @@ std::vector<std::string> splitList(const std::string& s) {
 
 Options parseArgs(int argc, char** argv) {
   Options o;
+  bool ratioGiven = false, refineGiven = false;
   auto value = [&](int& i) -> std::string {
     if (i + 1 >= argc) throw std::invalid_argument(std::string(argv[i]) + " needs a value");
     return argv[++i];
@@ -116,8 +120,9 @@ Options parseArgs(int argc, char** argv) {
     else if (a == "--raw") o.raw = value(i);
     else if (a == "--raw-only") o.rawOnly = splitList(value(i));
     else if (a == "--no-split") o.split = false;
-    else if (a == "--split-ratio") o.splitRatio = std::stod(value(i));
+    else if (a == "--split-ratio") o.splitRatio = std::stod(value(i)), ratioGiven = true;
     else if (a == "--split-per-ray") o.splitPerRay = std::stod(value(i));
+    else if (a == "--split-refine") o.splitRefine = std::stod(value(i)), refineGiven = true;
     else if (a == "--scaling") o.scaling = true;
     else if (a == "--no-caps") o.noCaps = true;
     else if (a == "--primary-only") o.primaryOnly = std::stoi(value(i));
@@ -129,6 +134,7 @@ Options parseArgs(int argc, char** argv) {
       throw std::invalid_argument("unknown argument '" + a + "'");
     }
   }
+  if (ratioGiven && !refineGiven) o.splitRefine = 0.0;
   if (o.res <= 0 || o.res % 4 != 0) throw std::invalid_argument("--res must be a positive multiple of 4");
   if (o.spp <= 0 || o.pathSpp <= 0) throw std::invalid_argument("--spp and --path-spp must be positive");
   return o;
@@ -242,6 +248,7 @@ int runChild(const Options& o) {
   desc.geometry.split = o.split;
   desc.geometry.splitLengthRatio = o.splitRatio;
   desc.geometry.splitPiecesPerRay = o.splitPerRay;
+  desc.geometry.splitRefinePiecesPerRay = o.splitRefine;
   // The split's ray budget is that of the path render (the primary-ray passes are measurements on top).
   desc.film.spp = o.pathSpp;
   const GeometryOptions geo = geometryOptionsFor(desc, threads);
@@ -256,6 +263,7 @@ int runChild(const Options& o) {
   emit("segments", static_cast<double>(bs.curveSegments));
   emit("traced_segments", static_cast<double>(bs.tracedSegments));
   emit("unsplit_segments", static_cast<double>(bs.unsplitSegments));
+  emit("split_length_ratio", bs.splitLengthRatio);
   emit("lower_s", bs.lowerSeconds);
   emit("bvh_s", bs.bvhSeconds);
   emit("build_s", buildWall);
@@ -395,6 +403,7 @@ bool runOne(const Options& o, const std::string& variant, const std::string& sha
   cmd << "'" << selfPath() << "' --child --variant " << variant << " --shape " << shape << " --n " << n << " --res "
       << o.res << " --spp " << o.spp << " --path-spp " << o.pathSpp << " --threads " << o.threads << " --seed "
       << o.seed << " --raw " << o.raw << " --split-ratio " << o.splitRatio << " --split-per-ray " << o.splitPerRay
+      << " --split-refine " << o.splitRefine
       << (o.split ? "" : " --no-split")
       << " --ratio-threads " << o.ratioThreads << (o.scaling ? " --scaling" : "") << (o.quick ? " --quick" : "");
   if (!o.rawOnly.empty()) {

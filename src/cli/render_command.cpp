@@ -175,6 +175,11 @@ int runRender(const RenderCliOptions& o) {
         std::printf("scene build  %8.3f s  (%zu curve segments, %zu traced, %.1f MiB of buffers, Embree %s)\n",
                     bs.seconds, bs.curveSegments, bs.tracedSegments, static_cast<double>(bs.bytes) / (1024.0 * 1024.0),
                     bs.isa.c_str());
+        if (bs.splitRefinements > 0) {
+          std::printf("             (pieces of %g radii instead of %g: the render's rays pay for finer ones;"
+                      " geometry.split_refine_pieces_per_ray)\n",
+                      bs.splitLengthRatio, bs.splitLengthRatio * (1 << bs.splitRefinements));
+        }
         if (bs.unsplitSegments > 0) {
           std::printf("             (%zu segments drawn whole: the render's rays do not pay for their pieces;"
                       " geometry.split_pieces_per_ray)\n", bs.unsplitSegments);

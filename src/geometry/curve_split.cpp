@@ -45,11 +45,28 @@ int splitPieceCount(const std::array<glm::dvec4, 4>& bz, const CurveSplit& split
   return k < split.splitFrom ? 1 : k;
 }
 
-void countWantedPieces(const CurveBuffers& b, const CurveSplit& split, PieceHistogram& histogram) {
+std::vector<PieceHistogram> emptyPieceHistograms(const CurveSplit& split) {
+  const bool refinable = split.refinePiecesPerRay > 0.0 && split.expectedRays > 0.0 && split.lengthRatio > 0.0;
+  const auto bins = static_cast<std::size_t>(std::max(split.maxPieces, 1)) + 1;
+  return std::vector<PieceHistogram>(refinable ? kMaxRefinements + 1 : 1, PieceHistogram(bins, 0));
+}
+
+void countWantedPieces(const CurveBuffers& b, const CurveSplit& split, std::vector<PieceHistogram>& levels) {
   if (!splittable(b, split)) return;
+  std::vector<CurveSplit> rules(levels.size(), split);
+  for (std::size_t j = 1; j < rules.size(); ++j) rules[j].lengthRatio = rules[j - 1].lengthRatio / 2.0;
   for (std::size_t s = 0; s < b.segmentCount(); ++s) {
-    ++histogram.at(static_cast<std::size_t>(rulePieceCount(segmentBezier(b, s), split)));
+    const std::array<glm::dvec4, 4> bz = segmentBezier(b, s);
+    for (std::size_t j = 0; j < levels.size(); ++j) {
+      ++levels[j].at(static_cast<std::size_t>(rulePieceCount(bz, rules[j])));
+    }
   }
+}
+
+std::size_t extraPieces(const PieceHistogram& histogram) {
+  std::size_t extra = 0;
+  for (std::size_t k = 2; k < histogram.size(); ++k) extra += histogram[k] * (k - 1);
+  return extra;
 }
 
 int splitThreshold(const PieceHistogram& histogram, const CurveSplit& split) {
@@ -65,6 +82,23 @@ int splitThreshold(const PieceHistogram& histogram, const CurveSplit& split) {
     from = k;
   }
   return 2;
+}
+
+SplitChoice chooseSplit(const std::vector<PieceHistogram>& levels, const CurveSplit& split) {
+  SplitChoice choice{split, 0};
+  if (levels.empty()) return choice;
+  // Finer levels never ask for fewer pieces (halving the ratio cannot lower a ceil), so the
+  // first level over a budget ends the search.
+  const bool budgeted = split.piecesPerRay > 0.0 && split.expectedRays > 0.0;
+  const double refineBudget =
+      std::min(split.refinePiecesPerRay, budgeted ? split.piecesPerRay : split.refinePiecesPerRay) * split.expectedRays;
+  for (std::size_t j = 1; j < levels.size(); ++j) {
+    if (static_cast<double>(extraPieces(levels[j])) > refineBudget) break;
+    choice.refinements = static_cast<int>(j);
+  }
+  for (int j = 0; j < choice.refinements; ++j) choice.split.lengthRatio /= 2.0;
+  choice.split.splitFrom = choice.refinements > 0 ? 2 : splitThreshold(levels[0], split);
+  return choice;
 }
 
 CurveBuffers splitForTracing(const CurveBuffers& b, const CurveSplit& split) {

@@ -21,6 +21,15 @@
 // render only (integer counts), not on the thread count. The default, 0.15, had the
 // shortest build + render of the budgets measured (0.02 to 1, and none) on single strands
 // at N = 10^5 and 10^6, 1 and 16 spp.
+//
+// The other way round, a render of many rays through few long strands (16 spp of 10^4
+// single strands) traces faster still with pieces shorter than the rule's: 11-15 % less
+// build + render with half or a quarter of lengthRatio, while hair-like strands of short
+// segments gain nothing and lose little (docs/performance.md, "Eighth session"). So when
+// the whole scene's extra pieces at lengthRatio / 2 (then / 4) still fit within
+// refinePiecesPerRay x the expected rays (and the budget above), the build uses that finer
+// ratio for every segment. The refinement's budget is a third of the split's: a finer level
+// gains less per piece than the rule's own pieces do.
 
 #include "geometry/curve_buffers.h"
 
@@ -36,6 +45,9 @@ struct CurveSplit {
   double maxTurnDegrees = 30.0; ///< largest turning of the control polygon per piece
   int maxPieces = 16;           ///< per original segment
   double piecesPerRay = 0.15;   ///< the budget: extra pieces per expected ray; 0 = no limit
+  /// The refinement's budget (above): extra pieces per expected ray a finer lengthRatio may
+  /// cost; 0 = the rule's ratio always.
+  double refinePiecesPerRay = 0.05;
   double expectedRays = 0.0;    ///< the rays the render will trace; 0 = unknown (no limit)
   /// Segments the rule gives fewer pieces are drawn whole: k* above, set by the scene
   /// build (splitThreshold); 2 = every segment the rule splits.
@@ -45,13 +57,33 @@ struct CurveSplit {
 /// Segments per piece count the rule asks for (index k = pieces, 0..maxPieces), budget ignored.
 using PieceHistogram = std::vector<std::size_t>;
 
-/// Adds the rule's piece count of each of b's segments to `histogram` (sized maxPieces + 1);
-/// nothing for buffers splitForTracing leaves whole.
-void countWantedPieces(const CurveBuffers& b, const CurveSplit& split, PieceHistogram& histogram);
+/// The most times the refinement halves lengthRatio.
+inline constexpr int kMaxRefinements = 2;
+
+/// The histograms a scene build needs before it splits: one per refinement level j (the rule
+/// with lengthRatio / 2^j), j = 0 ..; level 0 alone when the split cannot be refined
+/// (no refinement budget, or no expected rays).
+std::vector<PieceHistogram> emptyPieceHistograms(const CurveSplit& split);
+
+/// Adds the rule's piece count of each of b's segments to the histogram of every level
+/// (as made by emptyPieceHistograms); nothing for buffers splitForTracing leaves whole.
+void countWantedPieces(const CurveBuffers& b, const CurveSplit& split, std::vector<PieceHistogram>& levels);
+
+/// Extra pieces (k - 1 per segment) the segments of `histogram` ask for.
+std::size_t extraPieces(const PieceHistogram& histogram);
 
 /// k* for a scene whose segments want `histogram`: 2 within the budget (or without one),
 /// maxPieces + 1 when not even the longest segments fit.
 int splitThreshold(const PieceHistogram& histogram, const CurveSplit& split);
+
+/// The split a scene whose segments want `levels` gets: `split` with lengthRatio halved
+/// `refinements` times (the finest level within both budgets) or, with no refinement,
+/// splitFrom = splitThreshold of level 0.
+struct SplitChoice {
+  CurveSplit split;
+  int refinements = 0;
+};
+SplitChoice chooseSplit(const std::vector<PieceHistogram>& levels, const CurveSplit& split);
 
 /// Pieces segment bz gets by the rule above (1 when splitting is disabled or k < splitFrom).
 int splitPieceCount(const std::array<glm::dvec4, 4>& bz, const CurveSplit& split);

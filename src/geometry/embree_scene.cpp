@@ -110,6 +110,7 @@ GeometryOptions geometryOptionsFor(const SceneDesc& desc, int threads) {
   o.split.maxTurnDegrees = desc.geometry.splitMaxTurnDegrees;
   o.split.maxPieces = desc.geometry.splitMaxPieces;
   o.split.piecesPerRay = desc.geometry.splitPiecesPerRay;
+  o.split.refinePiecesPerRay = desc.geometry.splitRefinePiecesPerRay;
   // Rays per camera sample: one for the debug view, a camera and an occlusion ray for AO,
   // about three for the path tracer (camera, shadow and continuation rays, most paths short).
   const double perSample = desc.integrator.type == IntegratorDesc::Type::Debug ? 1.0
@@ -243,14 +244,15 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
   };
 
   // Long segments are drawn as shorter exact pieces: Embree traces them much faster, but
-  // only as many as the rays of the render pay for (curve_split.h). The budget needs the
-  // whole scene's piece counts first: plain curves are lowered twice (cheaper than holding
-  // them all), the others once and kept.
+  // only as many as the rays of the render pay for, and finer ones where the rays pay for
+  // those too (curve_split.h). The budgets need the whole scene's piece counts first: plain
+  // curves are lowered twice (cheaper than holding them all), the others once and kept.
   CurveSplit split = options.split;
-  if (split.enabled && split.maxPieces > 1 && split.piecesPerRay > 0.0 && split.expectedRays > 0.0) {
-    // A histogram per block, summed (integers: the same on any thread count).
-    const auto bins = static_cast<std::size_t>(split.maxPieces) + 1;
-    std::vector<PieceHistogram> wanted(blocks, PieceHistogram(bins, 0));
+  const bool budgeted = split.piecesPerRay > 0.0 || split.refinePiecesPerRay > 0.0;
+  if (split.enabled && split.maxPieces > 1 && budgeted && split.expectedRays > 0.0) {
+    // Histograms per block, summed (integers: the same on any thread count).
+    const std::vector<PieceHistogram> empty = emptyPieceHistograms(split);
+    std::vector<std::vector<PieceHistogram>> wanted(blocks, empty);
     forBlocks([&](std::size_t j, std::size_t from, std::size_t to) {
       for (std::size_t i = from; i < to; ++i) {
         if (plain(i)) {
@@ -261,16 +263,21 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
         }
       }
     });
-    PieceHistogram total(bins, 0);
-    for (const PieceHistogram& h : wanted) {
-      for (std::size_t k = 0; k < bins; ++k) total[k] += h[k];
+    std::vector<PieceHistogram> total = empty;
+    for (const auto& block : wanted) {
+      for (std::size_t l = 0; l < total.size(); ++l) {
+        for (std::size_t k = 0; k < total[l].size(); ++k) total[l][k] += block[l][k];
+      }
     }
-    split.splitFrom = splitThreshold(total, split);
-    for (std::size_t k = 2; k < bins; ++k) {
-      m_stats.wantedExtraPieces += total[k] * (k - 1);
-      if (static_cast<int>(k) < split.splitFrom) m_stats.unsplitSegments += total[k];
+    const SplitChoice choice = chooseSplit(total, split);
+    split = choice.split;
+    m_stats.splitRefinements = choice.refinements;
+    m_stats.wantedExtraPieces = extraPieces(total[0]);
+    for (std::size_t k = 2; k < total[0].size(); ++k) {
+      if (static_cast<int>(k) < split.splitFrom) m_stats.unsplitSegments += total[0][k];
     }
   }
+  m_stats.splitLengthRatio = split.lengthRatio;
 
   forBlocks([&](std::size_t j, std::size_t from, std::size_t to) {
     StagedBlock& block = m_staged[j];

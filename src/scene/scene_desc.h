@@ -75,6 +75,9 @@ struct GeometryDesc {
   double splitMaxTurnDegrees = 30.0;
   int splitMaxPieces = 16;          ///< per segment
   double splitPiecesPerRay = 0.15;  ///< most extra pieces per ray the render traces; 0 = no limit
+  /// Most extra pieces per ray a finer length ratio may cost (curve_split.h); 0 = never refine.
+  /// A scene that sets split_length_ratio and not this gets 0: its ratio is used as given.
+  double splitRefinePiecesPerRay = 0.05;
 };
 
 struct LightDesc {

@@ -225,14 +225,19 @@ IntegratorDesc parseIntegrator(const Node& n) {
 }
 
 GeometryDesc parseGeometry(const Node& n) {
-  const ObjectReader r(n, {"split", "split_length_ratio", "split_max_turn", "split_max_pieces", "split_pieces_per_ray"},
+  const ObjectReader r(n,
+                       {"split", "split_length_ratio", "split_max_turn", "split_max_pieces", "split_pieces_per_ray",
+                        "split_refine_pieces_per_ray"},
                        "the geometry settings");
   GeometryDesc g;
   g.split = r.boolean("split", g.split);
+  // A ratio the scene chooses is used as given, unless the scene also asks for refinement.
+  if (r.get("split_length_ratio")) g.splitRefinePiecesPerRay = 0.0;
   g.splitLengthRatio = r.number("split_length_ratio", g.splitLengthRatio, 0.5, 1e6);
   g.splitMaxTurnDegrees = r.number("split_max_turn", g.splitMaxTurnDegrees, 1.0, 180.0);
   g.splitMaxPieces = static_cast<int>(r.integer("split_max_pieces", g.splitMaxPieces, 1, 64));
   g.splitPiecesPerRay = r.number("split_pieces_per_ray", g.splitPiecesPerRay, 0.0, 1e6);
+  g.splitRefinePiecesPerRay = r.number("split_refine_pieces_per_ray", g.splitRefinePiecesPerRay, 0.0, 1e6);
   return g;
 }
 

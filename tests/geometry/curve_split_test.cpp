@@ -139,6 +139,7 @@ TEST(CurveSplit, SceneGeometrySettingsReachTheBuild) {
   EXPECT_EQ(defaults.split.maxTurnDegrees, CurveSplit{}.maxTurnDegrees);
   EXPECT_EQ(defaults.split.maxPieces, CurveSplit{}.maxPieces);
   EXPECT_EQ(defaults.split.piecesPerRay, CurveSplit{}.piecesPerRay);
+  EXPECT_EQ(defaults.split.refinePiecesPerRay, CurveSplit{}.refinePiecesPerRay);
   // A straight segment of length 2 and radius 0.013: ceil(2 / (K 0.013)) pieces.
   auto sceneWithRatio = [](bool split, double ratio) {
     std::vector<CurveDesc> curves;
@@ -146,6 +147,7 @@ TEST(CurveSplit, SceneGeometrySettingsReachTheBuild) {
     SceneDesc desc = test::sceneWith(std::move(curves));
     desc.geometry.split = split;
     desc.geometry.splitLengthRatio = ratio;
+    desc.geometry.splitRefinePiecesPerRay = 0.0;  // as a scene file that sets the ratio gets it
     desc.geometry.splitMaxPieces = 64;
     return desc;
   };
@@ -181,9 +183,61 @@ TEST(CurveSplit, RayBudgetGoesToTheSegmentsThatAskForTheMostPieces) {
   EXPECT_EQ(splitThreshold(h, split), 2);
 }
 
+TEST(CurveSplit, RefinementTakesTheFinestLevelWithinItsBudget) {
+  CurveSplit split;
+  split.maxPieces = 8;
+  split.piecesPerRay = 1.0;
+  split.refinePiecesPerRay = 0.5;
+  split.lengthRatio = 16.0;
+  EXPECT_EQ(emptyPieceHistograms(split).size(), 1u) << "no expected rays: nothing to refine for";
+  split.expectedRays = 100.0;
+  std::vector<PieceHistogram> levels = emptyPieceHistograms(split);
+  ASSERT_EQ(levels.size(), static_cast<std::size_t>(kMaxRefinements) + 1);
+  levels[0][1] = 10;  // 10 segments: whole at the rule's ratio,
+  levels[0][2] = 10;  // 10 extra pieces
+  levels[1][2] = 20;  // 20 at half the ratio
+  levels[2][4] = 20;  // 60 at a quarter
+  EXPECT_EQ(extraPieces(levels[0]), 10u);
+  EXPECT_EQ(extraPieces(levels[2]), 60u);
+
+  // Refinement budget 50: half the ratio fits, a quarter does not.
+  SplitChoice c = chooseSplit(levels, split);
+  EXPECT_EQ(c.refinements, 1);
+  EXPECT_EQ(c.split.lengthRatio, 8.0);
+  EXPECT_EQ(c.split.splitFrom, 2);  // a refined split splits every segment its rule asks to
+  // 60 fits exactly: a quarter.
+  split.expectedRays = 120.0;
+  c = chooseSplit(levels, split);
+  EXPECT_EQ(c.refinements, 2);
+  EXPECT_EQ(c.split.lengthRatio, 4.0);
+  // The split's own budget bounds the refinement too (here 0.3 x 120 = 36).
+  split.piecesPerRay = 0.3;
+  EXPECT_EQ(chooseSplit(levels, split).refinements, 1);
+  // Both budgets 0.3 x 39 = 11.7, below the first level's 20: the rule's ratio, and its 10 extra pieces fit.
+  split.expectedRays = 39.0;
+  c = chooseSplit(levels, split);
+  EXPECT_EQ(c.refinements, 0);
+  EXPECT_EQ(c.split.lengthRatio, 16.0);
+  EXPECT_EQ(c.split.splitFrom, 2);
+  split.expectedRays = 30.0;  // budget 9 < 10: not even the rule's pieces fit
+  EXPECT_EQ(chooseSplit(levels, split).split.splitFrom, 9);
+  // The search stops at the first level over the budget (for real counts the finer ones
+  // ask for at least as many pieces).
+  split.piecesPerRay = 1.0;
+  split.expectedRays = 120.0;
+  levels[1][2] = 0;
+  levels[1][8] = 10;  // 70 extra at half the ratio, over 0.5 x 120
+  EXPECT_EQ(chooseSplit(levels, split).refinements, 0);
+  // No refinement budget: the rule's ratio, and only level 0 is counted.
+  split.refinePiecesPerRay = 0.0;
+  EXPECT_EQ(emptyPieceHistograms(split).size(), 1u);
+  EXPECT_EQ(chooseSplit({levels[0]}, split).refinements, 0);
+}
+
 /// 3 long straight curves (2 units, 10 pieces each by the rule) and 20 short ones
-/// (0.3 units, 2 pieces each), radius 0.013, side by side along y.
-SceneDesc longAndShortCurves(int width, int height, int spp, double piecesPerRay) {
+/// (0.3 units, 2 pieces each), radius 0.013, side by side along y. `refine`: the
+/// refinement's budget (0: the rule's ratio always).
+SceneDesc longAndShortCurves(int width, int height, int spp, double piecesPerRay, double refine = 0.0) {
   std::vector<CurveDesc> curves;
   for (int i = 0; i < 23; ++i) {
     const double y = -0.55 + 0.05 * i;
@@ -197,6 +251,7 @@ SceneDesc longAndShortCurves(int width, int height, int spp, double piecesPerRay
   desc.film.spp = spp;
   desc.integrator.type = IntegratorDesc::Type::Debug;  // one ray per sample
   desc.geometry.splitPiecesPerRay = piecesPerRay;
+  desc.geometry.splitRefinePiecesPerRay = refine;
   return desc;
 }
 
@@ -228,29 +283,62 @@ TEST(CurveSplit, ARenderOfFewRaysDrawsTheShortSegmentsWhole) {
   EXPECT_EQ(geometryOptionsFor(path, 1).split.expectedRays, 32.0);
 }
 
-TEST(CurveSplit, CurvesDrawnWholeByTheBudgetAreHitWhereTheSplitOnesAre) {
-  const SceneDesc few = longAndShortCurves(4, 4, 1, 2.0), full = longAndShortCurves(4, 4, 1, 0.0);
-  const auto a = test::build(few, geometryOptionsFor(few, 1));
-  const auto b = test::build(full, geometryOptionsFor(full, 1));
-  ASSERT_LT(a.scene->stats().tracedSegments, b.scene->stats().tracedSegments);
-  int hits = 0, differ = 0;
-  for (int i = 0; i < 3000; ++i) {
-    // Rays down -z across all 23 tubes, at x inside the short ones.
-    const float x = -0.14f + 0.28f * static_cast<float>((i * 7919) % 3000) / 3000.0f;
-    const float y = -0.58f + 1.16f * static_cast<float>(i) / 3000.0f;
-    const Ray r = test::ray(Vec3f(x, y, 5.0f), Vec3f(0.0f, 0.0f, -1.0f));
-    SurfaceHit ha, hb;
-    const bool fa = a.scene->intersect(r, ha), fb = b.scene->intersect(r, hb);
-    differ += fa != fb;
-    if (fa && fb) {
-      ++hits;
-      EXPECT_EQ(ha.curveIndex, hb.curveIndex);
-      EXPECT_NEAR(ha.curveParam, hb.curveParam, 1e-4);
-      EXPECT_NEAR(ha.distance, hb.distance, 1e-4f);
+TEST(CurveSplit, ARenderOfManyRaysGetsFinerPieces) {
+  // Pieces per curve by the rule (length L, radius 0.013, at most 16 pieces):
+  //   ratio 16: long ceil(2 / 0.208) = 10, short ceil(0.3 / 0.208) = 2  -> 47 extra
+  //   ratio  8: long ceil(19.2) -> 16,     short ceil(2.88) = 3         -> 85 extra
+  //   ratio  4: long 39 -> 16,             short ceil(5.77) = 6         -> 145 extra
+  // One debug ray per pixel, refinement budget 0.05 per ray.
+  struct Case {
+    int size;
+    std::size_t traced;
+    int refinements;
+  };
+  for (const Case& c : {Case{40, 3 * 10 + 20 * 2, 0},    // 80 < 85
+                        Case{48, 3 * 16 + 20 * 3, 1},    // 85 <= 115.2 < 145
+                        Case{64, 3 * 16 + 20 * 6, 2}}) {  // 145 <= 204.8
+    const SceneDesc desc = longAndShortCurves(c.size, c.size, 1, 0.15, 0.05);
+    for (int threads : {1, 2}) {
+      const auto built = test::build(desc, geometryOptionsFor(desc, threads));
+      const BuildStats& st = built.scene->stats();
+      EXPECT_EQ(st.tracedSegments, c.traced) << c.size << " pixels, " << threads << " threads";
+      EXPECT_EQ(st.splitRefinements, c.refinements) << c.size;
+      EXPECT_EQ(st.splitLengthRatio, 16.0 / (1 << c.refinements)) << c.size;
+      EXPECT_EQ(st.unsplitSegments, 0u);
+      EXPECT_EQ(st.wantedExtraPieces, 47u);  // what the rule's ratio asks for
     }
   }
-  EXPECT_GT(hits, 1000);
-  EXPECT_LE(differ, 3) << "of " << hits << " hits";
+  // Without a refinement budget the rule's ratio is kept, however many rays.
+  const SceneDesc plain = longAndShortCurves(256, 256, 4, 0.15, 0.0);
+  EXPECT_EQ(test::build(plain, geometryOptionsFor(plain, 1)).scene->stats().tracedSegments, 3u * 10u + 20u * 2u);
+}
+
+TEST(CurveSplit, CurvesDrawnWholeByTheBudgetOrRefinedAreHitWhereTheSplitOnesAre) {
+  const SceneDesc full = longAndShortCurves(4, 4, 1, 0.0);
+  const auto b = test::build(full, geometryOptionsFor(full, 1));
+  // Drawn whole by the budget, and refined to a quarter of the ratio.
+  for (const SceneDesc& other : {longAndShortCurves(4, 4, 1, 2.0), longAndShortCurves(64, 64, 1, 0.15, 0.05)}) {
+    const auto a = test::build(other, geometryOptionsFor(other, 1));
+    ASSERT_NE(a.scene->stats().tracedSegments, b.scene->stats().tracedSegments);
+    int hits = 0, differ = 0;
+    for (int i = 0; i < 3000; ++i) {
+      // Rays down -z across all 23 tubes, at x inside the short ones.
+      const float x = -0.14f + 0.28f * static_cast<float>((i * 7919) % 3000) / 3000.0f;
+      const float y = -0.58f + 1.16f * static_cast<float>(i) / 3000.0f;
+      const Ray r = test::ray(Vec3f(x, y, 5.0f), Vec3f(0.0f, 0.0f, -1.0f));
+      SurfaceHit ha, hb;
+      const bool fa = a.scene->intersect(r, ha), fb = b.scene->intersect(r, hb);
+      differ += fa != fb;
+      if (fa && fb) {
+        ++hits;
+        EXPECT_EQ(ha.curveIndex, hb.curveIndex);
+        EXPECT_NEAR(ha.curveParam, hb.curveParam, 1e-4);
+        EXPECT_NEAR(ha.distance, hb.distance, 1e-4f);
+      }
+    }
+    EXPECT_GT(hits, 1000);
+    EXPECT_LE(differ, 3) << "of " << hits << " hits";
+  }
 }
 
 }  // namespace

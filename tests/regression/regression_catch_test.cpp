@@ -193,8 +193,8 @@ TEST(RegressionInvariance, TileSizeDoesNotChangeTheImage) {
   desc.film.height = c.height;
   desc.film.spp = c.spp;
   desc.film.seed = c.seed;
-  GeometryOptions geo;
-  geo.imageHeight = desc.film.height;
+  // The options the CLI's render of this case uses (its split depends on the rays it traces).
+  const GeometryOptions geo = geometryOptionsFor(desc, 2);
   const auto scene = TraceableScene::build(desc, geo, [](const std::string&) {});
   const fs::path dir = outDir("invariance");
   std::vector<std::string> files;

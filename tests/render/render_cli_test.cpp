@@ -79,7 +79,7 @@ std::string stdoutOf(const std::string& args) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST(RenderCli, ARenderOfFewRaysDrawsLongSegmentsWholeAndSaysSo) {
+TEST(RenderCli, TheRaysOfARenderDecideHowFinelyLongSegmentsAreSplitAndItSaysSo) {
   // A straight segment of length 2 and radius 0.013 asks for ceil(2 / (16 x 0.013)) = 10
   // pieces: 9 extra. 3x3 pixels at 1 spp trace 9 debug rays, a budget of 0.3 x 9 = 2.7 pieces.
   const fs::path scene = outDir() / "cli_budget.json";
@@ -103,6 +103,16 @@ TEST(RenderCli, ARenderOfFewRaysDrawsLongSegmentsWholeAndSaysSo) {
   const std::string unlimited =
       stdoutOf("render " + scene.string() + " -o " + png + " --threads 1 --set /geometry/split_pieces_per_ray=0");
   EXPECT_NE(unlimited.find("(1 curve segments, 10 traced,"), std::string::npos) << unlimited;
+  // 20x20 pixels: 400 rays pay for the 15 extra pieces of a quarter of the ratio (16 pieces,
+  // the most per segment) within the refinement's budget of 0.05 x 400 = 20.
+  const std::string many = stdoutOf("render " + scene.string() + " -o " + png + " --threads 1 --res 20x20");
+  EXPECT_NE(many.find("(1 curve segments, 16 traced,"), std::string::npos) << many;
+  EXPECT_NE(many.find("pieces of 4 radii instead of 16"), std::string::npos) << many;
+  // A ratio the scene sets is used as given.
+  const std::string given = stdoutOf("render " + scene.string() + " -o " + png +
+                                     " --threads 1 --res 20x20 --set /geometry/split_length_ratio=16");
+  EXPECT_NE(given.find("(1 curve segments, 10 traced,"), std::string::npos) << given;
+  EXPECT_EQ(given.find("instead of"), std::string::npos) << given;
 }
 
 }  // namespace
