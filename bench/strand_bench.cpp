@@ -155,6 +155,9 @@ StrandFieldParams fieldParams(const Options& o, const std::string& variant, cons
 
 void emit(const std::string& key, double v) { std::printf("%s %.6g\n", key.c_str(), v); }
 
+/// `split`: the split curvetrace's build used (its budget's k* and refined ratio applied), so
+/// that the raw variants drawing "the same pieces" do; the _k variants take the rule alone at
+/// their ratio.
 std::vector<RawVariant> rawVariants(const Options& o, const CurveSplit& split) {
   const unsigned robust = RTC_SCENE_FLAG_ROBUST, compact = RTC_SCENE_FLAG_COMPACT;
   CurveSplit off;
@@ -163,6 +166,7 @@ std::vector<RawVariant> rawVariants(const Options& o, const CurveSplit& split) {
     CurveSplit s = split;
     s.enabled = true;
     s.lengthRatio = k;
+    s.splitFrom = 2;
     return s;
   };
   // Name, merged, uniform pieces, adaptive split, flags, quality.
@@ -171,7 +175,7 @@ std::vector<RawVariant> rawVariants(const Options& o, const CurveSplit& split) {
       {"percurve_split_robust", false, 1, split, robust, 1},   // curvetrace now (same split rule)
       {"merged_native", true, 1, off, 0, 1},
       {"merged_split8", true, 8, off, 0, 1},
-      {"merged_adaptive", true, 1, adaptive(split.lengthRatio), 0, 1},
+      {"merged_adaptive", true, 1, split, 0, 1},
   };
   if (o.raw == "full") {
     const std::vector<RawVariant> more{
@@ -184,10 +188,10 @@ std::vector<RawVariant> rawVariants(const Options& o, const CurveSplit& split) {
         {"merged_adaptive_k4", true, 1, adaptive(4.0), 0, 1},
         {"merged_adaptive_k16", true, 1, adaptive(16.0), 0, 1},
         {"merged_adaptive_k32", true, 1, adaptive(32.0), 0, 1},
-        {"merged_adaptive_robust", true, 1, adaptive(split.lengthRatio), robust, 1},
-        {"merged_adaptive_compact", true, 1, adaptive(split.lengthRatio), compact, 1},
-        {"merged_adaptive_high", true, 1, adaptive(split.lengthRatio), 0, 2},
-        {"merged_adaptive_low", true, 1, adaptive(split.lengthRatio), 0, 0},
+        {"merged_adaptive_robust", true, 1, split, robust, 1},
+        {"merged_adaptive_compact", true, 1, split, compact, 1},
+        {"merged_adaptive_high", true, 1, split, 0, 2},
+        {"merged_adaptive_low", true, 1, split, 0, 0},
     };
     v.insert(v.end(), more.begin(), more.end());
   }
@@ -263,7 +267,7 @@ int runChild(const Options& o) {
   emit("segments", static_cast<double>(bs.curveSegments));
   emit("traced_segments", static_cast<double>(bs.tracedSegments));
   emit("unsplit_segments", static_cast<double>(bs.unsplitSegments));
-  emit("split_length_ratio", bs.splitLengthRatio);
+  emit("split_length_ratio", bs.split.lengthRatio);
   emit("lower_s", bs.lowerSeconds);
   emit("bvh_s", bs.bvhSeconds);
   emit("build_s", buildWall);
@@ -331,7 +335,7 @@ int runChild(const Options& o) {
     emit("ct_primary_cpu_mrays", ct1.cpu);
     double best = 0.0;
     std::string bestName;
-    for (const RawVariant& v : rawVariants(o, geo.split)) {
+    for (const RawVariant& v : rawVariants(o, bs.split)) {
       const double rssBefore = procStatusMiB("VmRSS:");
       const RawScene raw(curves, v, desc.camera, params.height, rt);
       emit("raw." + v.name + ".rss_mib", procStatusMiB("VmRSS:") - rssBefore);

@@ -178,7 +178,7 @@ int runRender(const RenderCliOptions& o) {
         if (bs.splitRefinements > 0) {
           std::printf("             (pieces of %g radii instead of %g: the render's rays pay for finer ones;"
                       " geometry.split_refine_pieces_per_ray)\n",
-                      bs.splitLengthRatio, bs.splitLengthRatio * (1 << bs.splitRefinements));
+                      bs.split.lengthRatio, bs.split.lengthRatio * (1 << bs.splitRefinements));
         }
         if (bs.unsplitSegments > 0) {
           std::printf("             (%zu segments drawn whole: the render's rays do not pay for their pieces;"

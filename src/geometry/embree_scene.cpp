@@ -277,7 +277,7 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
       if (static_cast<int>(k) < split.splitFrom) m_stats.unsplitSegments += total[0][k];
     }
   }
-  m_stats.splitLengthRatio = split.lengthRatio;
+  m_stats.split = split;
 
   forBlocks([&](std::size_t j, std::size_t from, std::size_t to) {
     StagedBlock& block = m_staged[j];

@@ -32,7 +32,7 @@ struct BuildStats {
   std::size_t wantedExtraPieces = 0;  ///< pieces the split's rule adds before the ray budget (0 without one; curve_split.h)
   std::size_t unsplitSegments = 0;    ///< segments the rule would split that the budget left whole
   int splitRefinements = 0;           ///< times the build halved the split's length ratio (curve_split.h)
-  double splitLengthRatio = 0.0;      ///< the length ratio the split used
+  CurveSplit split;                   ///< the split the build used: its ray budget's k* and refined ratio applied
   std::size_t bytes = 0;    ///< vertex/index buffers
   std::string isa;          ///< Embree's ISA (e.g. "AVX512")
 };

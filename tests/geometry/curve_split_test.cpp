@@ -267,6 +267,8 @@ TEST(CurveSplit, ARenderOfFewRaysDrawsTheShortSegmentsWhole) {
     EXPECT_EQ(st.tracedSegments, 3u * 10u + 20u) << threads << " threads";
     EXPECT_EQ(st.unsplitSegments, 20u);
     EXPECT_EQ(st.wantedExtraPieces, 47u);
+    EXPECT_EQ(st.split.splitFrom, 10);  // k* = the long curves' count
+    EXPECT_EQ(st.split.lengthRatio, 16.0);
   }
   // 64x64 pixels pay for every piece; a budget of 0 is no limit.
   for (const auto& [size, perRay] : {std::pair{64, 2.0}, std::pair{4, 0.0}}) {
@@ -303,7 +305,8 @@ TEST(CurveSplit, ARenderOfManyRaysGetsFinerPieces) {
       const BuildStats& st = built.scene->stats();
       EXPECT_EQ(st.tracedSegments, c.traced) << c.size << " pixels, " << threads << " threads";
       EXPECT_EQ(st.splitRefinements, c.refinements) << c.size;
-      EXPECT_EQ(st.splitLengthRatio, 16.0 / (1 << c.refinements)) << c.size;
+      EXPECT_EQ(st.split.lengthRatio, 16.0 / (1 << c.refinements)) << c.size;
+      EXPECT_EQ(st.split.splitFrom, 2);
       EXPECT_EQ(st.unsplitSegments, 0u);
       EXPECT_EQ(st.wantedExtraPieces, 47u);  // what the rule's ratio asks for
     }
