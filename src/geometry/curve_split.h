@@ -23,13 +23,15 @@
 // at N = 10^5 and 10^6, 1 and 16 spp.
 //
 // The other way round, a render of many rays through few long strands (16 spp of 10^4
-// single strands) traces faster still with pieces shorter than the rule's: 11-15 % less
-// build + render with half or a quarter of lengthRatio, while hair-like strands of short
-// segments gain nothing and lose little (docs/performance.md, "Eighth session"). So when
-// the whole scene's extra pieces at lengthRatio / 2 (then / 4) still fit within
-// refinePiecesPerRay x the expected rays (and the budget above), the build uses that finer
-// ratio for every segment. The refinement's budget is a third of the split's: a finer level
-// gains less per piece than the rule's own pieces do.
+// single strands) traces faster still with pieces shorter than the rule's: 6-10 % less
+// build + render with a quarter or half of lengthRatio at N = 10^4 and 10^5, while hair-like
+// strands of short segments gain nothing and lose little (docs/performance.md, "Eighth
+// session"). So when the whole scene's extra pieces at lengthRatio / 2 (then / 4) still fit
+// within refinePiecesPerRay x the expected rays (and the budget above), the build uses that
+// finer ratio for every segment. The refinement's budget is a third of the split's: a finer
+// level gains less per piece than the rule's own pieces do. Camera rays alone (debug, AO)
+// gained nothing below 10^5 strands and lost up to 14 % at 10^3, so scenes refine by default
+// only for the path tracer (GeometryDesc::splitRefinePiecesPerRay).
 
 #include "geometry/curve_buffers.h"
 

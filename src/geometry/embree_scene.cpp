@@ -110,7 +110,8 @@ GeometryOptions geometryOptionsFor(const SceneDesc& desc, int threads) {
   o.split.maxTurnDegrees = desc.geometry.splitMaxTurnDegrees;
   o.split.maxPieces = desc.geometry.splitMaxPieces;
   o.split.piecesPerRay = desc.geometry.splitPiecesPerRay;
-  o.split.refinePiecesPerRay = desc.geometry.splitRefinePiecesPerRay;
+  const bool pathTraced = desc.integrator.type == IntegratorDesc::Type::Path;
+  o.split.refinePiecesPerRay = desc.geometry.splitRefinePiecesPerRay.value_or(pathTraced ? CurveSplit{}.refinePiecesPerRay : 0.0);
   // Rays per camera sample: one for the debug view, a camera and an occlusion ray for AO,
   // about three for the path tracer (camera, shadow and continuation rays, most paths short).
   const double perSample = desc.integrator.type == IntegratorDesc::Type::Debug ? 1.0

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,8 +77,10 @@ struct GeometryDesc {
   int splitMaxPieces = 16;          ///< per segment
   double splitPiecesPerRay = 0.15;  ///< most extra pieces per ray the render traces; 0 = no limit
   /// Most extra pieces per ray a finer length ratio may cost (curve_split.h); 0 = never refine.
+  /// Unset: CurveSplit's default for the path tracer, 0 for the debug and AO integrators (their
+  /// camera rays gained nothing below 10^5 strands; docs/performance.md, "Eighth session").
   /// A scene that sets split_length_ratio and not this gets 0: its ratio is used as given.
-  double splitRefinePiecesPerRay = 0.05;
+  std::optional<double> splitRefinePiecesPerRay;
 };
 
 struct LightDesc {

@@ -237,7 +237,9 @@ GeometryDesc parseGeometry(const Node& n) {
   g.splitMaxTurnDegrees = r.number("split_max_turn", g.splitMaxTurnDegrees, 1.0, 180.0);
   g.splitMaxPieces = static_cast<int>(r.integer("split_max_pieces", g.splitMaxPieces, 1, 64));
   g.splitPiecesPerRay = r.number("split_pieces_per_ray", g.splitPiecesPerRay, 0.0, 1e6);
-  g.splitRefinePiecesPerRay = r.number("split_refine_pieces_per_ray", g.splitRefinePiecesPerRay, 0.0, 1e6);
+  if (r.get("split_refine_pieces_per_ray")) {
+    g.splitRefinePiecesPerRay = r.number("split_refine_pieces_per_ray", 0.0, 0.0, 1e6);
+  }
   return g;
 }
 

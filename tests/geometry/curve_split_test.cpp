@@ -311,6 +311,17 @@ TEST(CurveSplit, ARenderOfManyRaysGetsFinerPieces) {
       EXPECT_EQ(st.wantedExtraPieces, 47u);  // what the rule's ratio asks for
     }
   }
+  // Unset, the budget is CurveSplit's for the path tracer and 0 for the debug and AO views,
+  // whose camera rays did not gain; set, it holds for every integrator.
+  SceneDesc unset = longAndShortCurves(64, 64, 1, 0.15);
+  unset.geometry.splitRefinePiecesPerRay.reset();
+  EXPECT_EQ(geometryOptionsFor(unset, 1).split.refinePiecesPerRay, 0.0);  // debug
+  EXPECT_EQ(test::build(unset, geometryOptionsFor(unset, 1)).scene->stats().splitRefinements, 0);
+  unset.integrator.type = IntegratorDesc::Type::Ao;
+  EXPECT_EQ(geometryOptionsFor(unset, 1).split.refinePiecesPerRay, 0.0);
+  unset.integrator.type = IntegratorDesc::Type::Path;
+  EXPECT_EQ(geometryOptionsFor(unset, 1).split.refinePiecesPerRay, CurveSplit{}.refinePiecesPerRay);
+  EXPECT_EQ(test::build(unset, geometryOptionsFor(unset, 1)).scene->stats().splitRefinements, 2);
   // Without a refinement budget the rule's ratio is kept, however many rays.
   const SceneDesc plain = longAndShortCurves(256, 256, 4, 0.15, 0.0);
   EXPECT_EQ(test::build(plain, geometryOptionsFor(plain, 1)).scene->stats().tracedSegments, 3u * 10u + 20u * 2u);

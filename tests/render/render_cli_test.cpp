@@ -103,14 +103,21 @@ TEST(RenderCli, TheRaysOfARenderDecideHowFinelyLongSegmentsAreSplitAndItSaysSo) 
   const std::string unlimited =
       stdoutOf("render " + scene.string() + " -o " + png + " --threads 1 --set /geometry/split_pieces_per_ray=0");
   EXPECT_NE(unlimited.find("(1 curve segments, 10 traced,"), std::string::npos) << unlimited;
-  // 20x20 pixels: 400 rays pay for the 15 extra pieces of a quarter of the ratio (16 pieces,
-  // the most per segment) within the refinement's budget of 0.05 x 400 = 20.
-  const std::string many = stdoutOf("render " + scene.string() + " -o " + png + " --threads 1 --res 20x20");
+  // Path traced at 20x20 pixels: 3 x 400 rays pay for the 15 extra pieces of a quarter of the
+  // ratio (16 pieces, the most per segment) within the refinement's budget of 0.05 x 1200 = 60.
+  const std::string path = " --threads 1 --res 20x20 --set '/integrator={\"type\": \"path\"}'";
+  const std::string many = stdoutOf("render " + scene.string() + " -o " + png + path);
   EXPECT_NE(many.find("(1 curve segments, 16 traced,"), std::string::npos) << many;
   EXPECT_NE(many.find("pieces of 4 radii instead of 16"), std::string::npos) << many;
+  // The debug view is not refined unless the scene asks.
+  const std::string debug = stdoutOf("render " + scene.string() + " -o " + png + " --threads 1 --res 20x20");
+  EXPECT_NE(debug.find("(1 curve segments, 10 traced,"), std::string::npos) << debug;
+  const std::string asked = stdoutOf("render " + scene.string() + " -o " + png +
+                                     " --threads 1 --res 20x20 --set /geometry/split_refine_pieces_per_ray=0.05");
+  EXPECT_NE(asked.find("(1 curve segments, 16 traced,"), std::string::npos) << asked;
   // A ratio the scene sets is used as given.
-  const std::string given = stdoutOf("render " + scene.string() + " -o " + png +
-                                     " --threads 1 --res 20x20 --set /geometry/split_length_ratio=16");
+  const std::string given = stdoutOf("render " + scene.string() + " -o " + png + path +
+                                     " --set /geometry/split_length_ratio=16");
   EXPECT_NE(given.find("(1 curve segments, 10 traced,"), std::string::npos) << given;
   EXPECT_EQ(given.find("instead of"), std::string::npos) << given;
 }

@@ -81,17 +81,18 @@ TEST(SceneParser, GeometrySettings) {
   EXPECT_EQ(s.geometry.splitMaxPieces, 32);
   EXPECT_DOUBLE_EQ(s.geometry.splitPiecesPerRay, 0.05);
   // A ratio the file chooses is used as given: no refinement, unless the file asks for it too.
-  EXPECT_EQ(s.geometry.splitRefinePiecesPerRay, 0.0);
+  ASSERT_TRUE(s.geometry.splitRefinePiecesPerRay.has_value());
+  EXPECT_EQ(*s.geometry.splitRefinePiecesPerRay, 0.0);
   EXPECT_DOUBLE_EQ(ct::parseScene(R"({"geometry": {"split_length_ratio": 4, "split_refine_pieces_per_ray": 0.1}})",
                                   "g.json")
-                       .geometry.splitRefinePiecesPerRay,
+                       .geometry.splitRefinePiecesPerRay.value_or(-1.0),
                    0.1);
   EXPECT_DOUBLE_EQ(ct::parseScene(R"({"geometry": {"split_refine_pieces_per_ray": 0.2}})", "g.json")
-                       .geometry.splitRefinePiecesPerRay,
+                       .geometry.splitRefinePiecesPerRay.value_or(-1.0),
                    0.2);
-  EXPECT_EQ(ct::parseScene(R"({"geometry": {"split_max_pieces": 8}})", "g.json").geometry.splitRefinePiecesPerRay,
-            ct::GeometryDesc{}.splitRefinePiecesPerRay);
-  EXPECT_GT(ct::GeometryDesc{}.splitRefinePiecesPerRay, 0.0);
+  // Unset: the integrator's default (geometryOptionsFor).
+  EXPECT_FALSE(
+      ct::parseScene(R"({"geometry": {"split_max_pieces": 8}})", "g.json").geometry.splitRefinePiecesPerRay.has_value());
   for (const char* bad : {R"({"geometry": {"split_max_pieces": 0}})", R"({"geometry": {"split_length_ratio": 0}})",
                           R"({"geometry": {"split_max_turn": 200}})", R"({"geometry": {"split": 1}})",
                           R"({"geometry": {"split_pieces_per_ray": -1}})",
