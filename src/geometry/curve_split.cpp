@@ -53,11 +53,17 @@ std::vector<PieceHistogram> emptyPieceHistograms(const CurveSplit& split) {
 
 void countWantedPieces(const CurveBuffers& b, const CurveSplit& split, std::vector<PieceHistogram>& levels) {
   if (!splittable(b, split)) return;
-  std::vector<CurveSplit> rules(levels.size(), split);
-  for (std::size_t j = 1; j < rules.size(); ++j) rules[j].lengthRatio = rules[j - 1].lengthRatio / 2.0;
+  // The rule of each level, on the stack: this runs once per curve of the scene.
+  std::array<CurveSplit, kMaxRefinements + 1> rules;
+  const std::size_t n = std::min(levels.size(), rules.size());
+  rules[0] = split;
+  for (std::size_t j = 1; j < n; ++j) {
+    rules[j] = rules[j - 1];
+    rules[j].lengthRatio /= 2.0;
+  }
   for (std::size_t s = 0; s < b.segmentCount(); ++s) {
     const std::array<glm::dvec4, 4> bz = segmentBezier(b, s);
-    for (std::size_t j = 0; j < levels.size(); ++j) {
+    for (std::size_t j = 0; j < n; ++j) {
       ++levels[j].at(static_cast<std::size_t>(rulePieceCount(bz, rules[j])));
     }
   }

@@ -249,8 +249,8 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
   // those too (curve_split.h). The budgets need the whole scene's piece counts first: plain
   // curves are lowered twice (cheaper than holding them all), the others once and kept.
   CurveSplit split = options.split;
-  const bool budgeted = split.piecesPerRay > 0.0 || split.refinePiecesPerRay > 0.0;
-  if (split.enabled && split.maxPieces > 1 && budgeted && split.expectedRays > 0.0) {
+  const bool anyBudget = split.piecesPerRay > 0.0 || split.refinePiecesPerRay > 0.0;
+  if (split.enabled && split.maxPieces > 1 && anyBudget && split.expectedRays > 0.0) {
     // Histograms per block, summed (integers: the same on any thread count).
     const std::vector<PieceHistogram> empty = emptyPieceHistograms(split);
     std::vector<std::vector<PieceHistogram>> wanted(blocks, empty);
