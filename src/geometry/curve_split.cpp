@@ -96,8 +96,8 @@ SplitChoice chooseSplit(const std::vector<PieceHistogram>& levels, const CurveSp
   // Finer levels never ask for fewer pieces (halving the ratio cannot lower a ceil), so the
   // first level over a budget ends the search.
   const bool budgeted = split.piecesPerRay > 0.0 && split.expectedRays > 0.0;
-  const double refineBudget =
-      std::min(split.refinePiecesPerRay, budgeted ? split.piecesPerRay : split.refinePiecesPerRay) * split.expectedRays;
+  const double perRay = budgeted ? std::min(split.refinePiecesPerRay, split.piecesPerRay) : split.refinePiecesPerRay;
+  const double refineBudget = perRay * split.expectedRays;
   for (std::size_t j = 1; j < levels.size(); ++j) {
     if (static_cast<double>(extraPieces(levels[j])) > refineBudget) break;
     choice.refinements = static_cast<int>(j);
