@@ -43,6 +43,9 @@ struct RawVariant {
   CurveSplit adaptive{false};  ///< or split adaptively (curvetrace's rule)
   unsigned sceneFlags = 0; ///< RTCSceneFlags
   int quality = 1;         ///< RTCBuildQuality: 0 low, 1 medium, 2 high
+  /// > 0: round curves drawn as round linear polylines whose chords stay within this
+  /// fraction of the segment's largest radius of the cubic (an approximation, not exact)
+  double linearTolerance = 0.0;
 };
 
 struct RawTrace {

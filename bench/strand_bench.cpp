@@ -3,7 +3,7 @@
 //   strand_bench [--quick] [--json OUT] [--sizes 1000,10000,...] [--variant single|multi|all]
 //                [--shape round|flat|all] [--res 512] [--spp 1] [--path-spp 1] [--threads 0]
 //                [--seed 1] [--raw full|basic|none] [--no-split] [--split-ratio K]
-//                [--split-per-ray P] [--split-refine P] [--scaling]
+//                [--split-per-ray P] [--split-refine P] [--chords TOL] [--scaling]
 //                [--ratio-threads 1] [--raw-only NAME,NAME...]
 //   strand_bench --write-scene FILE --variant single|multi --n N --shape round|flat
 //                [--res 512] [--spp 1] [--seed 1]
@@ -79,6 +79,7 @@ struct Options {
   /// The refinement's budget (0: the ratio as given); like a scene file, an explicit
   /// --split-ratio turns it off unless --split-refine is given too.
   double splitRefine = CurveSplit{}.refinePiecesPerRay;
+  double chords = 0.0;  ///< --chords: curvetrace's geometry.chord_tolerance
   bool scaling = false;
   int ratioThreads = 1;
   bool noCaps = false;  ///< experiment: curves without end caps
@@ -123,6 +124,7 @@ Options parseArgs(int argc, char** argv) {
     else if (a == "--split-ratio") o.splitRatio = std::stod(value(i)), ratioGiven = true;
     else if (a == "--split-per-ray") o.splitPerRay = std::stod(value(i));
     else if (a == "--split-refine") o.splitRefine = std::stod(value(i)), refineGiven = true;
+    else if (a == "--chords") o.chords = std::stod(value(i));
     else if (a == "--scaling") o.scaling = true;
     else if (a == "--no-caps") o.noCaps = true;
     else if (a == "--primary-only") o.primaryOnly = std::stoi(value(i));
@@ -192,6 +194,9 @@ std::vector<RawVariant> rawVariants(const Options& o, const CurveSplit& split) {
         {"merged_adaptive_compact", true, 1, split, compact, 1},
         {"merged_adaptive_high", true, 1, split, 0, 2},
         {"merged_adaptive_low", true, 1, split, 0, 0},
+        {"merged_linear_t02", true, 1, off, 0, 1, 0.02},
+        {"merged_linear_t05", true, 1, off, 0, 1, 0.05},
+        {"merged_linear_t20", true, 1, off, 0, 1, 0.2},
     };
     v.insert(v.end(), more.begin(), more.end());
   }
@@ -253,6 +258,7 @@ int runChild(const Options& o) {
   desc.geometry.splitLengthRatio = o.splitRatio;
   desc.geometry.splitPiecesPerRay = o.splitPerRay;
   desc.geometry.splitRefinePiecesPerRay = o.splitRefine;
+  desc.geometry.chordTolerance = o.chords;
   // The split's ray budget is that of the path render (the primary-ray passes are measurements on top).
   desc.film.spp = o.pathSpp;
   const GeometryOptions geo = geometryOptionsFor(desc, threads);
@@ -268,6 +274,7 @@ int runChild(const Options& o) {
   emit("traced_segments", static_cast<double>(bs.tracedSegments));
   emit("unsplit_segments", static_cast<double>(bs.unsplitSegments));
   emit("split_length_ratio", bs.split.lengthRatio);
+  emit("chords", static_cast<double>(bs.chords));
   emit("lower_s", bs.lowerSeconds);
   emit("bvh_s", bs.bvhSeconds);
   emit("build_s", buildWall);
@@ -407,7 +414,7 @@ bool runOne(const Options& o, const std::string& variant, const std::string& sha
   cmd << "'" << selfPath() << "' --child --variant " << variant << " --shape " << shape << " --n " << n << " --res "
       << o.res << " --spp " << o.spp << " --path-spp " << o.pathSpp << " --threads " << o.threads << " --seed "
       << o.seed << " --raw " << o.raw << " --split-ratio " << o.splitRatio << " --split-per-ray " << o.splitPerRay
-      << " --split-refine " << o.splitRefine
+      << " --split-refine " << o.splitRefine << " --chords " << o.chords
       << (o.split ? "" : " --no-split")
       << " --ratio-threads " << o.ratioThreads << (o.scaling ? " --scaling" : "") << (o.quick ? " --quick" : "");
   if (!o.rawOnly.empty()) {

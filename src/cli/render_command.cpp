@@ -180,6 +180,10 @@ int runRender(const RenderCliOptions& o) {
                       " geometry.split_refine_pieces_per_ray)\n",
                       bs.split.lengthRatio, bs.split.lengthRatio * (1 << bs.splitRefinements));
         }
+        if (bs.chords > 0) {
+          std::printf("             (%zu of them traced as %zu round linear chords within %g of the radius;"
+                      " geometry.chord_tolerance)\n", bs.chordPieces, bs.chords, desc.geometry.chordTolerance);
+        }
         if (bs.unsplitSegments > 0) {
           std::printf("             (%zu segments drawn whole: the render's rays do not pay for their pieces;"
                       " geometry.split_pieces_per_ray)\n", bs.unsplitSegments);

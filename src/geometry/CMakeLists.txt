@@ -1,6 +1,7 @@
 # SceneDesc -> backend-neutral curve buffers -> Embree. Embree appears here and in render/ only.
 add_library(ct_geometry STATIC
   curve_buffers.cpp
+  chords.cpp
   curve_checks.cpp
   curve_lowering.cpp
   curve_split.cpp

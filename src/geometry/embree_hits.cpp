@@ -145,6 +145,29 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
       fillCurveHit(group.drawn, group.curveOf[prim], prim, rh.hit.u, x, dn, ngEmbree, hit);
       return;
     }
+    case GeomKind::CurveChords: {
+      // Chord j of n of its piece covers the piece's u in [j / n, (j + 1) / n].
+      const CurveGroup& group = m_groups[g.index];
+      std::uint32_t piece = group.chordPiece[prim];
+      const std::uint32_t first = group.chordFirst[piece], n = group.chordFirst[piece + 1] - first;
+      double u = (static_cast<double>(prim - first) + std::clamp(static_cast<double>(rh.hit.u), 0.0, 1.0)) / n;
+      // A chord leans against the curve, so a point on its tube next to a joint of two
+      // pieces may have its foot on the neighbouring piece: look there when the foot on
+      // this one is its end (at a kink it is the end of both).
+      u = projectOntoBezier(segmentBezier(group.drawn, piece), x, u);
+      const bool joinedNext = u >= 1.0 && (group.chordFlags[group.chordFirst[piece + 1] - 1] & kNeighborRight);
+      const bool joinedPrev = u <= 0.0 && (group.chordFlags[first] & kNeighborLeft);
+      if (joinedNext || joinedPrev) {
+        const std::uint32_t other = joinedNext ? piece + 1 : piece - 1;
+        const double v = projectOntoBezier(segmentBezier(group.drawn, other), x, joinedNext ? 0.0 : 1.0);
+        if (v > 0.0 && v < 1.0) {
+          piece = other;
+          u = v;
+        }
+      }
+      fillCurveHit(group.drawn, group.curveOf[piece], piece, u, x, dn, ngEmbree, hit, true);
+      return;
+    }
     case GeomKind::AuxSpheres:
       fillAuxSphereHit(m_aux[prim], x, dn, ngEmbree, hit);
       return;
@@ -229,7 +252,7 @@ void EmbreeTraceableScene::fillLineHit(const LineRecord& rec, const Vec3& pa, co
 
 void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim,
                                         double uEmbree, const Vec3& x, const Vec3& d, const Vec3& ng,
-                                        SurfaceHit& hit) const {
+                                        SurfaceHit& hit, bool chord) const {
   // One basis change for the projection and the evaluation (this runs once per curve hit).
   const std::array<glm::dvec4, 4> bz = segmentBezier(b, prim);
   const double u = projectOntoBezier(bz, x, uEmbree);
@@ -246,6 +269,29 @@ void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t cur
   switch (b.style) {
     case CurveStyle::Round:
     case CurveStyle::Cone: {
+      if (chord) {
+        // The surface Embree tested is the chord tube: rays start from it, along its
+        // exact outward normal. Shading follows the exact tube, which may lie inside the
+        // chord tube by up to the chords' deviation: rays placed on it (hair exits) start
+        // that much further out.
+        // Beyond the end of the piece (the sphere that closes a chain or fills a kink) the
+        // exact surface is that sphere, as the caps of exact tubes are.
+        const Vec3 rel = x - sp.p;
+        const double along = glm::dot(rel, tangent);
+        Vec3 n;
+        if ((u <= 0.0 && along < 0.0) || (u >= 1.0 && along > 0.0)) {
+          n = safeNormalize(rel, ng);
+        } else {
+          const double speed = glm::length(sp.d1);
+          const double slope = speed > 0.0 ? sp.dr / speed : 0.0;
+          n = safeNormalize(radial - slope * tangent, ng);
+        }
+        setFrame(hit, x, ng, n, tangent);
+        hit.across = static_cast<float>(acrossOf(radial, tangent, d));
+        const double rmax = std::max(std::max(bz[0].w, bz[1].w), std::max(bz[2].w, bz[3].w));
+        hit.surfaceSlack = static_cast<float>(2.0 * m_chordTolerance * rmax);
+        return;
+      }
       if (b.basis == CurveBasis::Linear) {
         // Cones (and the joint spheres of round linear curves) are intersected in
         // closed form; Embree's outward normal is exact there.
@@ -294,7 +340,7 @@ Ray EmbreeTraceableScene::spawnRay(const SurfaceHit& from, const Vec3f& dir, flo
   r.tfar = tfar;
   r.time = from.time;
   r.origin = offsetAlongNormal(from.position, from.geometricNormal, dir,
-                               surfaceOffset(from.position, from.radius, m_sceneScale));
+                               surfaceOffset(from.position, from.radius, m_sceneScale) + from.surfaceSlack);
   return r;
 }
 

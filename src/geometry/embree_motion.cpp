@@ -282,6 +282,7 @@ void EmbreeTraceableScene::commitMovingGeometries() {
     switch (p.kind) {
       case GeomKind::Curve:  // made by commitCurveGroups (embree_scene.cpp)
       case GeomKind::CurveGroup:
+      case GeomKind::CurveChords:
       case GeomKind::Instance:
         continue;
       case GeomKind::AuxSpheres:
@@ -366,6 +367,7 @@ void EmbreeTraceableScene::fillMovingHit(const Ray& ray, const RTCRayHit& rh, co
   const std::uint32_t prim = rh.hit.primID;
   switch (p.kind) {
     case GeomKind::CurveGroup:
+    case GeomKind::CurveChords:
     case GeomKind::Instance:
       CT_CHECK(false && "curve groups and instances have no moving part");
       return;

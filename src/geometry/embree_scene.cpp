@@ -1,6 +1,7 @@
 #include "geometry/embree_scene.h"
 
 #include "curves/check.h"
+#include "geometry/chords.h"
 #include "geometry/curve_checks.h"
 #include "geometry/flat_tessellation.h"
 #include "geometry/curve_lowering.h"
@@ -16,6 +17,7 @@
 #include <malloc.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -110,6 +112,7 @@ GeometryOptions geometryOptionsFor(const SceneDesc& desc, int threads) {
   o.split.maxTurnDegrees = desc.geometry.splitMaxTurnDegrees;
   o.split.maxPieces = desc.geometry.splitMaxPieces;
   o.split.piecesPerRay = desc.geometry.splitPiecesPerRay;
+  o.chordTolerance = desc.geometry.chordTolerance;
   const bool pathTraced = desc.integrator.type == IntegratorDesc::Type::Path;
   o.split.refinePiecesPerRay = desc.geometry.splitRefinePiecesPerRay.value_or(pathTraced ? CurveSplit{}.refinePiecesPerRay : 0.0);
   // Rays per camera sample: one for the debug view, a camera and an occlusion ray for AO,
@@ -128,7 +131,7 @@ std::unique_ptr<TraceableScene> TraceableScene::build(const SceneDesc& desc, con
 
 EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const GeometryOptions& options,
                                            const std::function<void(const std::string&)>& warn)
-    : m_threads(options.threads) {
+    : m_threads(options.threads), m_chordTolerance(options.chordTolerance) {
   const auto start = std::chrono::steady_clock::now();
   std::string config = "verbose=0";
   if (options.threads > 0) config += ",threads=" + std::to_string(options.threads);
@@ -182,7 +185,11 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   }
 
   m_stats.isa = detectIsa(m_device.get());
-  for (const CurveGroup& g : m_groups) m_stats.bytes += g.drawn.bytes() + g.curveOf.size() * sizeof(std::uint32_t);
+  for (const CurveGroup& g : m_groups) {
+    m_stats.bytes += g.drawn.bytes() + g.curveOf.size() * sizeof(std::uint32_t) +
+                     g.chordVertices.size() * sizeof(glm::vec4) + g.chordFlags.size() +
+                     (g.chordIndices.size() + g.chordPiece.size() + g.chordFirst.size()) * sizeof(std::uint32_t);
+  }
   for (const auto& p : m_moving) {
     m_stats.bytes += p->curve.bytes();
     for (const auto* steps : {&p->stepVertices, &p->stepTangents, &p->stepNormals}) {
@@ -300,21 +307,28 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
       StagedCurve& at = block.curves[i - from];
       at.staged = true;
       at.lowered = static_cast<std::uint32_t>(b.segmentCount());
-      at.sphere = static_cast<std::uint32_t>(block.spheres.size());
-      forEachCurveSphere(b, desc.curves[i], static_cast<std::uint32_t>(i),
-                         [&](const AuxSphere& a) { block.spheres.push_back(a); });
-      at.spheres = static_cast<std::uint32_t>(block.spheres.size()) - at.sphere;
       const CurveBuffers& traced = pieces.segmentCount() > 0 ? pieces : b;
+      // Chains of chords end in spheres and have one at every joint: they need no caps
+      // and cannot be open, so curves drawn without caps stay exact.
+      const bool chords = m_chordTolerance > 0.0 && desc.curves[i].endCaps && chordable(traced, m_chordTolerance);
+      m_curveInfo[i].chords = chords;
+      at.sphere = static_cast<std::uint32_t>(block.spheres.size());
+      if (!chords) {
+        forEachCurveSphere(b, desc.curves[i], static_cast<std::uint32_t>(i),
+                           [&](const AuxSphere& a) { block.spheres.push_back(a); });
+      }
+      at.spheres = static_cast<std::uint32_t>(block.spheres.size()) - at.sphere;
       if (traced.segmentCount() == 0) continue;
       const int rate = traced.style != CurveStyle::Flat ? 0
                        : pieces.segmentCount() > 0  ? m_curveInfo[i].drawnRate
                                                     : m_curveInfo[i].tessellationRate;
       std::size_t k = 0;
-      while (k < block.parts.size() && !(block.parts[k].buffers.basis == traced.basis &&
-                                         block.parts[k].buffers.style == traced.style && block.parts[k].rate == rate)) {
+      while (k < block.parts.size() &&
+             !(block.parts[k].buffers.basis == traced.basis && block.parts[k].buffers.style == traced.style &&
+               block.parts[k].rate == rate && block.parts[k].chords == chords)) {
         ++k;
       }
-      if (k == block.parts.size()) block.parts.push_back({emptyLike(traced), rate});
+      if (k == block.parts.size()) block.parts.push_back({emptyLike(traced), rate, chords});
       CurveBuffers& part = block.parts[k].buffers;
       part.minRadius = std::min(part.minRadius, traced.minRadius);
       part.maxRadius = std::max(part.maxRadius, traced.maxRadius);
@@ -616,7 +630,7 @@ void EmbreeTraceableScene::commitCurveGroups() {
   // image) do not depend on the thread count; a moving curve keeps a geometry of its own,
   // since Embree's time steps belong to a whole geometry, unless it shares its motion with
   // others: those are grouped as static curves are, per motion instance.
-  std::map<std::tuple<std::int32_t, CurveBasis, CurveStyle, int>, std::size_t> groupOf;
+  std::map<std::tuple<std::int32_t, CurveBasis, CurveStyle, int, bool>, std::size_t> groupOf;
   // Where each static curve goes: its group and its first vertex and segment there.
   struct Slot {
     bool used = false;
@@ -671,10 +685,11 @@ void EmbreeTraceableScene::commitCurveGroups() {
       m_errors.throwIfError("creating a moving curve geometry");
       continue;
     }
-    const auto [it, fresh] = groupOf.try_emplace({info.instance, b.basis, b.style, rate}, m_groups.size());
+    const auto [it, fresh] = groupOf.try_emplace({info.instance, b.basis, b.style, rate, info.chords}, m_groups.size());
     if (fresh) {
       CurveGroup& g = m_groups.emplace_back();
       g.instance = info.instance;
+      g.chords = info.chords;
       g.drawn.basis = b.basis;
       g.drawn.style = b.style;
       g.drawn.minRadius = b.minRadius;
@@ -729,7 +744,22 @@ void EmbreeTraceableScene::commitCurveGroups() {
     std::fill_n(g.curveOf.begin() + segment, src.segments, static_cast<std::uint32_t>(i));
   });
   for (std::size_t gi = 0; gi < m_groups.size(); ++gi) {
-    const CurveGroup& group = m_groups[gi];
+    CurveGroup& group = m_groups[gi];
+    if (group.chords) {
+      makeChords(group);
+      GeometryRef g(rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE));
+      rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, group.chordVertices.data(), 0,
+                                 vec4Size, group.chordVertices.size());
+      rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, group.chordIndices.data(), 0,
+                                 sizeof(std::uint32_t), group.chordIndices.size());
+      rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, group.chordFlags.data(), 0, 1,
+                                 group.chordFlags.size());
+      attach(g.get(), GeomKind::CurveChords, static_cast<std::uint32_t>(gi), group.instance);
+      m_stats.chords += group.chordIndices.size();
+      m_stats.chordPieces += group.drawn.segmentCount();
+      m_errors.throwIfError("creating a chord geometry");
+      continue;
+    }
     GeometryRef g(rtcNewGeometry(dev, curveGeometryType(group.drawn.basis, group.drawn.style)));
     bindBuffers(g.get(), group.drawn);
     if (group.drawn.style == CurveStyle::Flat) {
@@ -738,6 +768,63 @@ void EmbreeTraceableScene::commitCurveGroups() {
     attach(g.get(), GeomKind::CurveGroup, static_cast<std::uint32_t>(gi), group.instance);
     m_errors.throwIfError("creating a curve geometry");
   }
+}
+
+void EmbreeTraceableScene::makeChords(CurveGroup& group) {
+  const CurveBuffers& d = group.drawn;
+  const std::size_t m = d.segmentCount();
+  // Per piece: its chord count and whether it starts a chain (a new curve, or a gap).
+  std::vector<std::uint8_t> count(m), starts(m);
+  parallelFor(m, [&](std::size_t s) {
+    const std::array<glm::dvec4, 4> bz = segmentBezier(d, s);
+    const int n = chordCount(bz, m_chordTolerance);
+    CT_CHECK(n > 0 && "lowerCurves chose chords only for curves whose pieces all have them");
+    count[s] = static_cast<std::uint8_t>(n);
+    bool joined = s > 0 && group.curveOf[s - 1] == group.curveOf[s];
+    if (joined) {
+      const glm::dvec4 end = segmentBezier(d, s - 1)[3];
+      joined = glm::length(glm::dvec3(end) - glm::dvec3(bz[0])) <= 1e-6 * (maxAbs(Vec3(bz[0])) + bz[0].w);
+    }
+    starts[s] = !joined;
+  });
+  group.chordFirst.resize(m + 1);
+  std::vector<std::uint32_t> vertexFirst(m);
+  std::size_t chords = 0, vertices = 0;
+  for (std::size_t s = 0; s < m; ++s) {
+    group.chordFirst[s] = static_cast<std::uint32_t>(chords);
+    vertexFirst[s] = static_cast<std::uint32_t>(vertices);
+    chords += count[s];
+    vertices += count[s] + starts[s];
+  }
+  group.chordFirst[m] = static_cast<std::uint32_t>(chords);
+  if (chords > std::numeric_limits<std::uint32_t>::max() / 2) {
+    throw std::runtime_error("geometry.chord_tolerance: " + std::to_string(chords) +
+                             " chords are more than one Embree geometry holds; raise the tolerance");
+  }
+  group.chordVertices.resize(vertices);
+  group.chordIndices.resize(chords);
+  group.chordFlags.resize(chords);
+  group.chordPiece.resize(chords);
+  // A chain's vertices are consecutive: Embree reads a joint's neighbour vertex next to it.
+  parallelFor(m, [&](std::size_t s) {
+    const std::array<glm::dvec4, 4> bz = segmentBezier(d, s);
+    const int n = count[s];
+    std::uint32_t chainAt = vertexFirst[s];  // the vertex this piece's first chord starts from
+    if (starts[s]) {
+      group.chordVertices[chainAt] = glm::vec4(bz[0]);
+    } else {
+      --chainAt;  // the previous piece's last vertex
+    }
+    const bool endsChain = s + 1 == m || starts[s + 1];
+    for (int k = 0; k < n; ++k) {
+      const std::size_t c = group.chordFirst[s] + static_cast<std::size_t>(k);
+      group.chordIndices[c] = chainAt + static_cast<std::uint32_t>(k);
+      group.chordVertices[chainAt + k + 1] = glm::vec4(bezierPoint(bz, static_cast<double>(k + 1) / n));
+      const bool left = !(starts[s] && k == 0), right = !(endsChain && k + 1 == n);
+      group.chordFlags[c] = static_cast<std::uint8_t>((left ? kNeighborLeft : 0) | (right ? kNeighborRight : 0));
+      group.chordPiece[c] = static_cast<std::uint32_t>(s);
+    }
+  });
 }
 
 void EmbreeTraceableScene::auxSphereFilter(const RTCFilterFunctionNArguments* args) {

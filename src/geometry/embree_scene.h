@@ -50,7 +50,7 @@ class EmbreeTraceableScene final : public TraceableScene {
   std::size_t motionInstanceCount() const { return m_instances.size(); }
 
  private:
-  enum class GeomKind : std::uint8_t { Curve, CurveGroup, AuxSpheres, OverlayLines, OverlayCones, ObjectSpheres, Quads, Mesh, Instance };
+  enum class GeomKind : std::uint8_t { Curve, CurveGroup, CurveChords, AuxSpheres, OverlayLines, OverlayCones, ObjectSpheres, Quads, Mesh, Instance };
   struct GeomInfo {
     GeomKind kind;
     std::uint32_t index;  ///< curve index (Curve), group index (CurveGroup), mesh index (Mesh) or instance index (Instance)
@@ -62,6 +62,7 @@ class EmbreeTraceableScene final : public TraceableScene {
     int drawnRate = 0;  ///< flat: the rate for the split buffers (m_drawn)
     std::int32_t moving = -1;  ///< index into m_moving of the curve geometry's part, -1 = static
     std::int32_t instance = -1;  ///< index into m_instances when it moves with others, else -1
+    bool chords = false;  ///< traced as round linear chords (chords.h); then it has no aux spheres
   };
   /// A sphere belonging to a curve: end cap (a hemisphere facing axis()), kink
   /// joint or overlay point (full spheres, axis() = 0). Two per strand: the fields are
@@ -84,6 +85,14 @@ class EmbreeTraceableScene final : public TraceableScene {
     std::vector<std::uint32_t> curveOf;  ///< per segment: index into SceneDesc::curves
     int tessellationRate = 0;            ///< flat curves: the rate all of them asked for
     std::int32_t instance = -1;          ///< the motion instance whose scene holds it; -1: the top-level scene
+    /// Chords (chords.h): Embree traces these round linear chains in place of `drawn`,
+    /// whose exact pieces the hits are projected onto.
+    bool chords = false;
+    std::vector<glm::vec4> chordVertices;
+    std::vector<std::uint32_t> chordIndices;
+    std::vector<std::uint8_t> chordFlags;
+    std::vector<std::uint32_t> chordPiece;  ///< per chord: its piece (segment of `drawn`)
+    std::vector<std::uint32_t> chordFirst;  ///< per piece: its first chord; one more entry at the end
   };
   /// One linear segment of an overlay tube or cone.
   struct LineRecord {
@@ -117,6 +126,8 @@ class EmbreeTraceableScene final : public TraceableScene {
   void addObjects(const SceneDesc& desc);
   void commitGeometries();
   void commitCurveGroups();
+  /// Fills the chord chains of a group whose curves are traced as chords, from its exact pieces.
+  void makeChords(CurveGroup& group);
   /// body(i) for i in [0, n) on the build's threads (in order on one thread).
   void parallelFor(std::size_t n, const std::function<void(std::size_t)>& body) const;
   /// Commits g and attaches it to the top-level scene, or to motion instance `instance`'s.
@@ -189,8 +200,9 @@ class EmbreeTraceableScene final : public TraceableScene {
 
   // Hits (embree_hits.cpp).
   void fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceHit& hit) const;
+  /// chord: Embree hit a chord of the piece (x and ng are on the chord tube, u is the guess).
   void fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim, double u, const Vec3& x,
-                    const Vec3& d, const Vec3& ng, SurfaceHit& hit) const;
+                    const Vec3& d, const Vec3& ng, SurfaceHit& hit, bool chord = false) const;
   /// An overlay line or cone from pa to pb (radii ra, rb; world space) hit at x, local u.
   static void fillAuxSphereHit(const AuxSphere& s, const Vec3& x, const Vec3& d, const Vec3& ng, SurfaceHit& hit);
   static void fillLineHit(const LineRecord& rec, const Vec3& pa, const Vec3& pb, double ra, double rb,
@@ -198,6 +210,7 @@ class EmbreeTraceableScene final : public TraceableScene {
 
   EmbreeErrorLog m_errors;  // first member: outlives the device that calls it
   int m_threads = 0;        ///< GeometryOptions::threads, for the build
+  double m_chordTolerance = 0.0;  ///< GeometryOptions::chordTolerance
   DeviceRef m_device;
   SceneRef m_scene;
   std::vector<GeomInfo> m_geoms;  ///< indexed by geomID
@@ -230,6 +243,7 @@ class EmbreeTraceableScene final : public TraceableScene {
   struct StagedPart {
     CurveBuffers buffers;
     int rate = 0;  ///< flat tessellation rate (0 unless flat)
+    bool chords = false;  ///< its curves are traced as chords
   };
   struct StagedBlock {
     std::vector<StagedPart> parts;    ///< one per curve type met in the block

@@ -38,6 +38,9 @@ struct SurfaceHit {
   std::uint32_t geomID = 0;       ///< backend ids, for self-intersection handling
   std::uint32_t primID = 0;
   float time = 0.0f;              ///< Ray::time of the ray that found it; rays spawned here keep it
+  /// How far the traced surface may lie from the exact one here (chords.h; 0 when exact):
+  /// rays spawned here start that much further out, since shading places them on the exact tube.
+  float surfaceSlack = 0.0f;
 };
 
 }  // namespace ct

@@ -18,6 +18,7 @@ struct GeometryOptions {
   int imageHeight = 512;  ///< used to pick flat-curve tessellation so no facets show
   int threads = 0;        ///< 0 = all cores (BVH build)
   CurveSplit split;       ///< long cubic segments are drawn as shorter exact pieces (curve_split.h)
+  double chordTolerance = 0.0;  ///< > 0: round cubic pieces traced as round linear chords (chords.h)
 };
 
 /// The options a scene asks for (its `geometry` settings, film height), on `threads` threads.
@@ -33,6 +34,8 @@ struct BuildStats {
   std::size_t unsplitSegments = 0;    ///< segments the rule would split that the budget left whole
   int splitRefinements = 0;           ///< times the build halved the split's length ratio (curve_split.h)
   CurveSplit split;                   ///< the split the build used: its ray budget's k* and refined ratio applied
+  std::size_t chords = 0;        ///< round linear chords traced in place of exact pieces (chords.h)
+  std::size_t chordPieces = 0;   ///< the exact pieces they stand for
   std::size_t bytes = 0;    ///< vertex/index buffers
   std::string isa;          ///< Embree's ISA (e.g. "AVX512")
 };

@@ -81,6 +81,9 @@ struct GeometryDesc {
   /// camera rays gained nothing below 10^5 strands; docs/performance.md, "Eighth session").
   /// A scene that sets split_length_ratio and not this gets 0: its ratio is used as given.
   std::optional<double> splitRefinePiecesPerRay;
+  /// > 0: round cubic curves are traced as round linear chords within this fraction of their
+  /// radius (geometry/chords.h; an approximation of the surface, hits are shaded exactly); 0: exact.
+  double chordTolerance = 0.0;
 };
 
 struct LightDesc {

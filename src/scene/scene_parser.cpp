@@ -227,7 +227,7 @@ IntegratorDesc parseIntegrator(const Node& n) {
 GeometryDesc parseGeometry(const Node& n) {
   const ObjectReader r(n,
                        {"split", "split_length_ratio", "split_max_turn", "split_max_pieces", "split_pieces_per_ray",
-                        "split_refine_pieces_per_ray"},
+                        "split_refine_pieces_per_ray", "chord_tolerance"},
                        "the geometry settings");
   GeometryDesc g;
   g.split = r.boolean("split", g.split);
@@ -240,6 +240,7 @@ GeometryDesc parseGeometry(const Node& n) {
   if (r.get("split_refine_pieces_per_ray")) {
     g.splitRefinePiecesPerRay = r.number("split_refine_pieces_per_ray", 0.0, 0.0, 1e6);
   }
+  g.chordTolerance = r.number("chord_tolerance", g.chordTolerance, 0.0, 1.0);
   return g;
 }
 

@@ -1,6 +1,7 @@
 # tests for the geometry layer
 ct_add_gtest(geometry_tests
   SOURCES
+    chords_test.cpp
     curve_lowering_test.cpp
     curve_split_test.cpp
     embree_scene_test.cpp

@@ -88,7 +88,8 @@ TEST(RenderCli, TheRaysOfARenderDecideHowFinelyLongSegmentsAreSplitAndItSaysSo) 
   "film": {"resolution": [3, 3], "spp": 1},
   "integrator": {"type": "debug"},
   "geometry": {"split_pieces_per_ray": 0.3},
-  "curves": [{"type": "bezier", "points": [[-1, 0, 0], [-0.3, 0, 0], [0.3, 0, 0], [1, 0, 0]], "radius": 0.013}]
+  "curves": [{"type": "bezier", "points": [[-1, 0, 0], [-0.333333333333, 0, 0], [0.333333333333, 0, 0], [1, 0, 0]],
+              "radius": 0.013}]
 })";
   const std::string png = (outDir() / "budget.png").string();
   const std::string one = stdoutOf("render " + scene.string() + " -o " + png + " --threads 1");
@@ -120,6 +121,12 @@ TEST(RenderCli, TheRaysOfARenderDecideHowFinelyLongSegmentsAreSplitAndItSaysSo) 
                                      " --set /geometry/split_length_ratio=16");
   EXPECT_NE(given.find("(1 curve segments, 10 traced,"), std::string::npos) << given;
   EXPECT_EQ(given.find("instead of"), std::string::npos) << given;
+  // Chords: a straight piece with evenly spaced points needs one, so the 10 pieces are 10 chords.
+  const std::string chords = stdoutOf("render " + scene.string() + " -o " + png + " --threads 1 --res 20x20" +
+                                      " --set /geometry/chord_tolerance=0.05");
+  EXPECT_NE(chords.find("(10 of them traced as 10 round linear chords within 0.05 of the radius;"), std::string::npos)
+      << chords;
+  EXPECT_EQ(debug.find("chords"), std::string::npos) << debug;
 }
 
 }  // namespace

@@ -90,6 +90,9 @@ TEST(SceneParser, GeometrySettings) {
   EXPECT_DOUBLE_EQ(ct::parseScene(R"({"geometry": {"split_refine_pieces_per_ray": 0.2}})", "g.json")
                        .geometry.splitRefinePiecesPerRay.value_or(-1.0),
                    0.2);
+  // Chords are asked for; exact curves by default.
+  EXPECT_EQ(s.geometry.chordTolerance, 0.0);
+  EXPECT_DOUBLE_EQ(ct::parseScene(R"({"geometry": {"chord_tolerance": 0.05}})", "g.json").geometry.chordTolerance, 0.05);
   // Unset: the integrator's default (geometryOptionsFor).
   EXPECT_FALSE(
       ct::parseScene(R"({"geometry": {"split_max_pieces": 8}})", "g.json").geometry.splitRefinePiecesPerRay.has_value());
@@ -97,6 +100,7 @@ TEST(SceneParser, GeometrySettings) {
                           R"({"geometry": {"split_max_turn": 200}})", R"({"geometry": {"split": 1}})",
                           R"({"geometry": {"split_pieces_per_ray": -1}})",
                           R"({"geometry": {"split_refine_pieces_per_ray": -0.1}})",
+                          R"({"geometry": {"chord_tolerance": -0.01}})", R"({"geometry": {"chord_tolerance": 2}})",
                           R"({"geometry": {"splitt": true}})"}) {
     try {
       ct::parseScene(bad, "g.json");
