@@ -79,7 +79,7 @@ struct Options {
   /// The refinement's budget (0: the ratio as given); like a scene file, an explicit
   /// --split-ratio turns it off unless --split-refine is given too.
   double splitRefine = CurveSplit{}.refinePiecesPerRay;
-  double chords = 0.0;  ///< --chords: curvetrace's geometry.chord_tolerance
+  double chords = GeometryDesc{}.chordTolerance;  ///< --chords: curvetrace's geometry.chord_tolerance (0: exact)
   bool scaling = false;
   int ratioThreads = 1;
   bool noCaps = false;  ///< experiment: curves without end caps

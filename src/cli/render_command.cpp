@@ -181,8 +181,13 @@ int runRender(const RenderCliOptions& o) {
                       bs.split.lengthRatio, bs.split.lengthRatio * (1 << bs.splitRefinements));
         }
         if (bs.chords > 0) {
-          std::printf("             (%zu of them traced as %zu round linear chords within %g of the radius;"
-                      " geometry.chord_tolerance)\n", bs.chordPieces, bs.chords, desc.geometry.chordTolerance);
+          std::printf("             (%zu of them traced as %zu round linear chords within %g of the radius and %g pixel;"
+                      " geometry.chord_tolerance)\n", bs.chordPieces, bs.chords, desc.geometry.chordTolerance,
+                      desc.geometry.chordPixelTolerance);
+        }
+        if (bs.wantedChords > 0) {
+          std::printf("             (round curves traced exact: their %zu chords cost more than the render's rays pay for;"
+                      " geometry.chords_per_ray)\n", bs.wantedChords);
         }
         if (bs.unsplitSegments > 0) {
           std::printf("             (%zu segments drawn whole: the render's rays do not pay for their pieces;"

@@ -12,28 +12,41 @@
 // The bound: linear interpolation of a C2 function over a parameter step h deviates
 // from it by at most h^2 / 8 max|f''|, and a cubic Bezier's second derivative is
 // 6 times a blend of its two second differences. Applied to the axis and to the
-// radius, the chord tube stays within tolerance x (largest control radius) of the
-// exact tube.
+// radius, the chord tube stays within the allowed deviation of the exact tube: the
+// smaller of a fraction of the piece's largest radius (for every ray) and a fraction
+// of a pixel at the piece's distance from the camera (so close-ups stay smooth).
 
 #include "geometry/curve_buffers.h"
+#include "scene/scene_desc.h"
 
 #include <glm/vec4.hpp>
 
 #include <array>
+#include <cstddef>
 
 namespace ct {
 
-/// Most chords per piece; a piece that would need more keeps its exact form.
+/// Most chords per piece; a curve with a piece that would need more stays exact.
 inline constexpr int kMaxChordsPerPiece = 32;
 
-/// Equal-parameter chords a Bezier piece (x, y, z, r) needs to stay within `tolerance`
-/// times its largest control radius; 0 when it needs more than kMaxChordsPerPiece, when its
-/// radius is not positive, or when tolerance <= 0.
-int chordCount(const std::array<glm::dvec4, 4>& bezier, double tolerance);
+/// How far chords may stray from the exact tube.
+struct ChordRule {
+  double tolerance = 0.0;       ///< fraction of the piece's largest radius; <= 0: no chords
+  double pixelTolerance = 0.0;  ///< fraction of a pixel at the piece (camera, imageHeight); <= 0: not used
+  CameraDesc camera;
+  int imageHeight = 512;
+};
 
-/// Whether every segment of b can be traced as chords: a round curve of a cubic basis
-/// with at least one segment, each within kMaxChordsPerPiece chords at `tolerance`.
-bool chordable(const CurveBuffers& b, double tolerance);
+/// The deviation a piece's chords may have (world units; 0: none).
+double allowedChordDeviation(const std::array<glm::dvec4, 4>& bezier, const ChordRule& rule);
+
+/// Equal-parameter chords a Bezier piece (x, y, z, r) needs to stay within `allowed`
+/// (world units); 0 when it needs more than kMaxChordsPerPiece or allowed is not positive.
+int chordCount(const std::array<glm::dvec4, 4>& bezier, double allowed);
+
+/// The chords of the whole curve b under `rule`, or 0 when it cannot be traced as chords:
+/// not round, of the linear basis, without segments, or with a piece needing too many.
+std::size_t curveChordCount(const CurveBuffers& b, const ChordRule& rule);
 
 /// Upper bound of the deviation of n equal-parameter chords from the piece (world units).
 double chordDeviationBound(const std::array<glm::dvec4, 4>& bezier, int n);

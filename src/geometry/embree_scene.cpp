@@ -113,6 +113,8 @@ GeometryOptions geometryOptionsFor(const SceneDesc& desc, int threads) {
   o.split.maxPieces = desc.geometry.splitMaxPieces;
   o.split.piecesPerRay = desc.geometry.splitPiecesPerRay;
   o.chordTolerance = desc.geometry.chordTolerance;
+  o.chordPixelTolerance = desc.geometry.chordPixelTolerance;
+  o.chordsPerRay = desc.geometry.chordsPerRay;
   const bool pathTraced = desc.integrator.type == IntegratorDesc::Type::Path;
   o.split.refinePiecesPerRay = desc.geometry.splitRefinePiecesPerRay.value_or(pathTraced ? CurveSplit{}.refinePiecesPerRay : 0.0);
   // Rays per camera sample: one for the debug view, a camera and an occlusion ray for AO,
@@ -131,7 +133,7 @@ std::unique_ptr<TraceableScene> TraceableScene::build(const SceneDesc& desc, con
 
 EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const GeometryOptions& options,
                                            const std::function<void(const std::string&)>& warn)
-    : m_threads(options.threads), m_chordTolerance(options.chordTolerance) {
+    : m_threads(options.threads) {
   const auto start = std::chrono::steady_clock::now();
   std::string config = "verbose=0";
   if (options.threads > 0) config += ",threads=" + std::to_string(options.threads);
@@ -230,6 +232,7 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
   // The warnings of each block's curves (few: a list per block, not a slot per curve).
   std::vector<std::vector<std::pair<std::size_t, std::string>>> warnings(blocks);
   const CameraDesc camera = cameraAt(desc.camera, shutterInterval(desc).lo);  // a camera on a path: this frame's
+  m_chordRule = {options.chordTolerance, options.chordPixelTolerance, camera, options.imageHeight};
   // The buffers Embree is handed for curve i, before splitting; with its warning, if any,
   // added to block j's list when asked.
   auto lowerOne = [&](std::size_t i, std::size_t j, bool withWarning) {
@@ -309,14 +312,13 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
       at.lowered = static_cast<std::uint32_t>(b.segmentCount());
       const CurveBuffers& traced = pieces.segmentCount() > 0 ? pieces : b;
       // Chains of chords end in spheres and have one at every joint: they need no caps
-      // and cannot be open, so curves drawn without caps stay exact.
-      const bool chords = m_chordTolerance > 0.0 && desc.curves[i].endCaps && chordable(traced, m_chordTolerance);
-      m_curveInfo[i].chords = chords;
+      // and cannot be open, so curves drawn without caps stay exact. Whether chords are
+      // used is decided for the whole scene below, so the caps are kept until then.
+      at.chords = desc.curves[i].endCaps ? static_cast<std::uint32_t>(curveChordCount(traced, m_chordRule)) : 0;
+      const bool chords = at.chords > 0;
       at.sphere = static_cast<std::uint32_t>(block.spheres.size());
-      if (!chords) {
-        forEachCurveSphere(b, desc.curves[i], static_cast<std::uint32_t>(i),
-                           [&](const AuxSphere& a) { block.spheres.push_back(a); });
-      }
+      forEachCurveSphere(b, desc.curves[i], static_cast<std::uint32_t>(i),
+                         [&](const AuxSphere& a) { block.spheres.push_back(a); });
       at.spheres = static_cast<std::uint32_t>(block.spheres.size()) - at.sphere;
       if (traced.segmentCount() == 0) continue;
       const int rate = traced.style != CurveStyle::Flat ? 0
@@ -354,6 +356,22 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
     }
     block.spheres.shrink_to_fit();
   });
+  // Chords trace faster but cost memory and build time per chord, so like pieces they are
+  // used only when the render's rays pay for them: all of them or none (sums of integers,
+  // the same on any thread count).
+  std::size_t chords = 0, chordPieces = 0;
+  for (const StagedBlock& block : m_staged) {
+    for (const StagedCurve& sc : block.curves) {
+      if (sc.chords == 0) continue;
+      chords += sc.chords;
+      chordPieces += sc.segments;
+    }
+  }
+  const double rays = options.split.expectedRays;
+  const bool paid = options.chordsPerRay <= 0.0 || rays <= 0.0 ||
+                    static_cast<double>(chords - chordPieces) <= options.chordsPerRay * rays;
+  if (!paid) m_stats.wantedChords = chords;
+  for (std::size_t i = 0; i < n; ++i) m_curveInfo[i].chords = paid && staged(i).staged && staged(i).chords > 0;
   // Warnings in curve order, one per curve at most (a block's non-plain curves may have
   // been lowered, and warned about, in the budget's pass).
   if (warn) {
@@ -423,7 +441,7 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
   std::vector<std::uint32_t> count(n, 0);
   parallelFor(n, [&](std::size_t i) {
     if (staged(i).staged) {
-      count[i] = staged(i).spheres;
+      count[i] = m_curveInfo[i].chords ? 0 : staged(i).spheres;
     } else {
       forEachCurveSphere(*m_curves[i], desc.curves[i], static_cast<std::uint32_t>(i),
                          [&](const AuxSphere&) { ++count[i]; });
@@ -445,6 +463,7 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
       ++at;
     };
     if (const StagedCurve& sc = staged(i); sc.staged) {
+      if (m_curveInfo[i].chords) return;  // the chain's own spheres close it
       const std::vector<AuxSphere>& spheres = m_staged[i / m_blockSize].spheres;
       for (std::uint32_t k = 0; k < sc.spheres; ++k) put(spheres[sc.sphere + k]);
     } else {
@@ -777,7 +796,7 @@ void EmbreeTraceableScene::makeChords(CurveGroup& group) {
   std::vector<std::uint8_t> count(m), starts(m);
   parallelFor(m, [&](std::size_t s) {
     const std::array<glm::dvec4, 4> bz = segmentBezier(d, s);
-    const int n = chordCount(bz, m_chordTolerance);
+    const int n = chordCount(bz, allowedChordDeviation(bz, m_chordRule));
     CT_CHECK(n > 0 && "lowerCurves chose chords only for curves whose pieces all have them");
     count[s] = static_cast<std::uint8_t>(n);
     bool joined = s > 0 && group.curveOf[s - 1] == group.curveOf[s];

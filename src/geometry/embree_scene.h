@@ -10,6 +10,7 @@
 // per mesh. Hits are reconstructed in double precision (hit_shading in
 // embree_hits.cpp); ray_offset.h explains how secondary rays start.
 
+#include "geometry/chords.h"
 #include "geometry/curve_buffers.h"
 #include "geometry/embree_handles.h"
 #include "geometry/traceable_scene.h"
@@ -210,7 +211,7 @@ class EmbreeTraceableScene final : public TraceableScene {
 
   EmbreeErrorLog m_errors;  // first member: outlives the device that calls it
   int m_threads = 0;        ///< GeometryOptions::threads, for the build
-  double m_chordTolerance = 0.0;  ///< GeometryOptions::chordTolerance
+  ChordRule m_chordRule;  ///< from GeometryOptions and the camera (lowerCurves)
   DeviceRef m_device;
   SceneRef m_scene;
   std::vector<GeomInfo> m_geoms;  ///< indexed by geomID
@@ -238,12 +239,13 @@ class EmbreeTraceableScene final : public TraceableScene {
     std::uint32_t segment = 0, segments = 0;  ///< its range in the part's segment arrays
     std::uint32_t sphere = 0, spheres = 0;    ///< its range in StagedBlock::spheres
     std::uint32_t lowered = 0;                ///< segments as lowered (before splitting)
+    std::uint32_t chords = 0;                 ///< its chords, if it can be traced as chords (else 0)
   };
   /// The block's curves of one Embree curve type: what a CurveGroup gathers from each block.
   struct StagedPart {
     CurveBuffers buffers;
     int rate = 0;  ///< flat tessellation rate (0 unless flat)
-    bool chords = false;  ///< its curves are traced as chords
+    bool chords = false;  ///< its curves can be traced as chords
   };
   struct StagedBlock {
     std::vector<StagedPart> parts;    ///< one per curve type met in the block

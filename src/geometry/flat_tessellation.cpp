@@ -24,8 +24,9 @@ double distanceToBox(const Vec3& p, const Vec3& lo, const Vec3& hi) {
   return glm::length(glm::max(lo - p, glm::max(Vec3(0.0), p - hi)));
 }
 
-/// World size of a pixel at the control-point box of bz (0: the eye is inside it).
-double pixelSize(const std::array<glm::dvec4, 4>& bz, const CameraDesc& camera, int imageHeight) {
+}  // namespace
+
+double pixelSizeAt(const std::array<glm::dvec4, 4>& bz, const CameraDesc& camera, int imageHeight) {
   if (imageHeight <= 0) imageHeight = 512;
   if (camera.type == CameraDesc::Type::Orthographic) return camera.height / imageHeight;
   Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
@@ -37,10 +38,12 @@ double pixelSize(const std::array<glm::dvec4, 4>& bz, const CameraDesc& camera, 
   return 2.0 * distanceToBox(camera.eye, lo, hi) * tanHalf / imageHeight;
 }
 
+namespace {
+
 int required(const std::array<glm::dvec4, 4>& bz, const CameraDesc& camera, int imageHeight) {
   const double d2 = secondDerivativeBound(bz);
   if (!(d2 > 0.0)) return 1;  // straight: one quad is exact
-  const double pixel = pixelSize(bz, camera, imageHeight);
+  const double pixel = pixelSizeAt(bz, camera, imageHeight);
   if (!(pixel > 0.0)) return kMaxTessellationRate * kMaxFlatSplits;
   const double n = std::ceil(std::sqrt(d2 / (2.0 * pixel)));
   return static_cast<int>(std::min(n, static_cast<double>(kMaxTessellationRate * kMaxFlatSplits)));

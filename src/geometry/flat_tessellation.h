@@ -37,6 +37,10 @@ int prepareFlatCurve(CurveBuffers& b, const CameraDesc& camera, int imageHeight)
 /// max over segments of max|p''| / (8 rate^2) (world units).
 double flatChordDeviation(const CurveBuffers& b, int rate);
 
+/// World size of a pixel at the control-point box of a Bezier piece (x, y, z, r), as the rule
+/// above measures it; 0 when the eye is inside the box.
+double pixelSizeAt(const std::array<glm::dvec4, 4>& bz, const CameraDesc& camera, int imageHeight);
+
 /// Control points of the piece [a, b] of a cubic Bezier (x, y, z, r), by blossoming.
 std::array<glm::dvec4, 4> bezierPiece(const std::array<glm::dvec4, 4>& bz, double a, double b);
 

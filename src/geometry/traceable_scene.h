@@ -18,7 +18,11 @@ struct GeometryOptions {
   int imageHeight = 512;  ///< used to pick flat-curve tessellation so no facets show
   int threads = 0;        ///< 0 = all cores (BVH build)
   CurveSplit split;       ///< long cubic segments are drawn as shorter exact pieces (curve_split.h)
-  double chordTolerance = 0.0;  ///< > 0: round cubic pieces traced as round linear chords (chords.h)
+  /// > 0: round cubic pieces traced as round linear chords within this fraction of their radius
+  /// (chords.h); 0 (the default here): exact. Scene files default to GeometryDesc's values.
+  double chordTolerance = 0.0;
+  double chordPixelTolerance = 0.0;  ///< and within this fraction of a pixel (0: no pixel bound)
+  double chordsPerRay = 0.0;         ///< most extra chords per expected ray (split.expectedRays); 0: no limit
 };
 
 /// The options a scene asks for (its `geometry` settings, film height), on `threads` threads.
@@ -36,6 +40,7 @@ struct BuildStats {
   CurveSplit split;                   ///< the split the build used: its ray budget's k* and refined ratio applied
   std::size_t chords = 0;        ///< round linear chords traced in place of exact pieces (chords.h)
   std::size_t chordPieces = 0;   ///< the exact pieces they stand for
+  std::size_t wantedChords = 0;  ///< chords the rule asked for when the ray budget refused them (else 0)
   std::size_t bytes = 0;    ///< vertex/index buffers
   std::string isa;          ///< Embree's ISA (e.g. "AVX512")
 };

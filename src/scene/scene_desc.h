@@ -83,7 +83,9 @@ struct GeometryDesc {
   std::optional<double> splitRefinePiecesPerRay;
   /// > 0: round cubic curves are traced as round linear chords within this fraction of their
   /// radius (geometry/chords.h; an approximation of the surface, hits are shaded exactly); 0: exact.
-  double chordTolerance = 0.0;
+  double chordTolerance = 0.05;
+  double chordPixelTolerance = 0.1;  ///< and within this fraction of a pixel from the camera; 0: no pixel bound
+  double chordsPerRay = 4.0;         ///< most extra chords per ray the render traces; 0 = no limit
 };
 
 struct LightDesc {

@@ -227,7 +227,7 @@ IntegratorDesc parseIntegrator(const Node& n) {
 GeometryDesc parseGeometry(const Node& n) {
   const ObjectReader r(n,
                        {"split", "split_length_ratio", "split_max_turn", "split_max_pieces", "split_pieces_per_ray",
-                        "split_refine_pieces_per_ray", "chord_tolerance"},
+                        "split_refine_pieces_per_ray", "chord_tolerance", "chord_pixel_tolerance", "chords_per_ray"},
                        "the geometry settings");
   GeometryDesc g;
   g.split = r.boolean("split", g.split);
@@ -241,6 +241,8 @@ GeometryDesc parseGeometry(const Node& n) {
     g.splitRefinePiecesPerRay = r.number("split_refine_pieces_per_ray", 0.0, 0.0, 1e6);
   }
   g.chordTolerance = r.number("chord_tolerance", g.chordTolerance, 0.0, 1.0);
+  g.chordPixelTolerance = r.number("chord_pixel_tolerance", g.chordPixelTolerance, 0.0, 100.0);
+  g.chordsPerRay = r.number("chords_per_ray", g.chordsPerRay, 0.0, 1e6);
   return g;
 }
 

@@ -33,10 +33,13 @@ TEST(Chords, TheChordTubeStaysWithinTheToleranceOfTheRadius) {
   for (int k = 0; k < 200; ++k) {
     std::array<glm::dvec4, 4> bz;
     for (auto& p : bz) p = glm::dvec4(u(rng), u(rng), u(rng), 0.05 + 0.02 * u(rng));
-    const int n = chordCount(bz, kTolerance);
+    const double rmax = std::max(std::max(bz[0].w, bz[1].w), std::max(bz[2].w, bz[3].w));
+    ChordRule rule;
+    rule.tolerance = kTolerance;
+    ASSERT_DOUBLE_EQ(allowedChordDeviation(bz, rule), kTolerance * rmax);
+    const int n = chordCount(bz, kTolerance * rmax);
     if (n == 0) continue;  // too bent for kMaxChordsPerPiece chords at this radius
     ++tested;
-    const double rmax = std::max(std::max(bz[0].w, bz[1].w), std::max(bz[2].w, bz[3].w));
     double worst = 0.0;
     for (int j = 0; j < n; ++j) {
       const glm::dvec4 a = bernstein3(bz, static_cast<double>(j) / n), b = bernstein3(bz, static_cast<double>(j + 1) / n);
@@ -55,17 +58,40 @@ TEST(Chords, TheChordTubeStaysWithinTheToleranceOfTheRadius) {
 TEST(Chords, StraightPiecesNeedOneChordAndUntraceableOnesNone) {
   const std::array<glm::dvec4, 4> straight{glm::dvec4(0, 0, 0, 0.1), glm::dvec4(1, 0, 0, 0.1), glm::dvec4(2, 0, 0, 0.1),
                                            glm::dvec4(3, 0, 0, 0.1)};
-  EXPECT_EQ(chordCount(straight, kTolerance), 1);
+  EXPECT_EQ(chordCount(straight, kTolerance * 0.1), 1);
   // A quarter-circle-like bend of radius 1 at tube radius 0.002: both second differences
   // have length 0.461, so the bound 6 * 0.461 / (8 n^2) <= 0.05 * 0.002 needs n >= 59 > 32.
   const std::array<glm::dvec4, 4> bent{glm::dvec4(0, 0, 0, 0.002), glm::dvec4(0.55, 0, 0, 0.002),
                                        glm::dvec4(1, 0.45, 0, 0.002), glm::dvec4(1, 1, 0, 0.002)};
-  EXPECT_EQ(chordCount(bent, kTolerance), 0);
-  EXPECT_EQ(chordCount(bent, 20.0), 3);  // sqrt(2.77 / (8 * 20 * 0.002)) = 2.9
+  EXPECT_EQ(chordCount(bent, kTolerance * 0.002), 0);
+  EXPECT_EQ(chordCount(bent, 20.0 * 0.002), 3);  // sqrt(2.77 / (8 * 20 * 0.002)) = 2.9
+  ChordRule rule;
+  rule.tolerance = kTolerance;
   std::array<glm::dvec4, 4> thin = straight;
   for (auto& p : thin) p.w = 0.0;
-  EXPECT_EQ(chordCount(thin, kTolerance), 0);
+  EXPECT_EQ(allowedChordDeviation(thin, rule), 0.0);
   EXPECT_EQ(chordCount(straight, 0.0), 0);
+  rule.tolerance = 0.0;
+  EXPECT_EQ(allowedChordDeviation(straight, rule), 0.0);
+}
+
+TEST(Chords, CloseToTheCameraThePixelBoundTakesOver) {
+  // A piece of radius 0.1 at x in [0, 3]; an orthographic view 2 units high on 200 pixels:
+  // a pixel is 0.01, so 0.1 pixel (0.001) is below 5 % of the radius (0.005).
+  const std::array<glm::dvec4, 4> bz{glm::dvec4(0, 0, 0, 0.1), glm::dvec4(1, 0.5, 0, 0.1), glm::dvec4(2, 0.5, 0, 0.1),
+                                     glm::dvec4(3, 0, 0, 0.1)};
+  ChordRule rule;
+  rule.tolerance = kTolerance;
+  rule.pixelTolerance = 0.1;
+  rule.camera = test::orthoCamera(2.0);
+  rule.imageHeight = 200;
+  EXPECT_NEAR(allowedChordDeviation(bz, rule), 0.001, 1e-12);
+  rule.imageHeight = 20;  // a pixel of 0.1: the radius bound is the smaller
+  EXPECT_NEAR(allowedChordDeviation(bz, rule), 0.005, 1e-12);
+  // Perspective from inside the piece's box: no chord is close enough.
+  rule.camera.type = CameraDesc::Type::Perspective;
+  rule.camera.eye = Vec3(1.5, 0.2, 0.0);
+  EXPECT_EQ(allowedChordDeviation(bz, rule), 0.0);
 }
 
 /// Bent tubes with a kink (as in spawn_ray_test), radius r.
@@ -135,7 +161,9 @@ TEST(Chords, HitsLieWithinTheToleranceOfTheExactTubeAndAreShadedByIt) {
     const Vec3 tangent = glm::normalize(c.curve->evaluate(h.curveParam).d1);
     bool onSphere = h.curveParam == c.curve->domain().lo || h.curveParam == c.curve->domain().hi;
     for (double j : c.curve->joints()) onSphere = onSphere || std::abs(h.curveParam - j) < 1e-9;
-    if (!onSphere) EXPECT_LE(std::abs(glm::dot(off, tangent)), 1e-4) << "t " << h.curveParam;
+    if (!onSphere) {
+      EXPECT_LE(std::abs(glm::dot(off, tangent)), 1e-4) << "t " << h.curveParam;
+    }
     EXPECT_NEAR(dist, rc, kTolerance * rc * 1.01 + 1e-5) << "t " << h.curveParam;
     // Shading: the exact tube's normal there; the chord tube's normal is close to it.
     EXPECT_GT(glm::dot(Vec3(h.shadingNormal), off / dist), 0.99999);
@@ -182,6 +210,32 @@ TEST(Chords, ChainsAreClosedAtTheEndsAndTheBuildDoesNotDependOnThreads) {
   // Curves drawn open (no end caps) stay exact: a chain cannot be open.
   auto open = test::build(bentTubes(r, false), chordOptions());
   EXPECT_EQ(open.scene->stats().chords, 0u);
+}
+
+TEST(Chords, TheRendersRaysMustPayForTheExtraChords) {
+  const SceneDesc desc = bentTubes(0.06);
+  auto all = test::build(desc, chordOptions());
+  const BuildStats& st = all.scene->stats();
+  const double extra = static_cast<double>(st.chords - st.chordPieces);
+  ASSERT_GT(extra, 10.0);
+  GeometryOptions o = chordOptions();
+  o.chordsPerRay = 0.5;
+  o.split.piecesPerRay = o.split.refinePiecesPerRay = 0.0;  // pieces as without rays
+  // Just enough rays: every chord; one chord short: none, and the build says how many it wanted.
+  o.split.expectedRays = extra / 0.5;
+  auto paid = test::build(desc, o);
+  EXPECT_EQ(paid.scene->stats().chords, st.chords);
+  EXPECT_EQ(paid.scene->stats().wantedChords, 0u);
+  o.split.expectedRays = (extra - 1.0) / 0.5;
+  auto refused = test::build(desc, o);
+  EXPECT_EQ(refused.scene->stats().chords, 0u);
+  EXPECT_EQ(refused.scene->stats().wantedChords, st.chords);
+  // Exact again, with its end caps: the ray along the start tangent meets the cap.
+  const Curve& c = *desc.curves[0].curve;
+  const Vec3 p0 = c.position(0.0), t0 = glm::normalize(c.evaluate(0.0).d1);
+  SurfaceHit cap;
+  ASSERT_TRUE(refused.scene->intersect(ray(Vec3f(p0 - 2.0 * t0), Vec3f(t0)), cap));
+  EXPECT_NEAR(cap.distance, 2.0 - 0.06, 1e-4);
 }
 
 TEST(Chords, RaysLeaveChordHitsWithoutMeetingTheTubeAgain) {

@@ -124,9 +124,19 @@ TEST(RenderCli, TheRaysOfARenderDecideHowFinelyLongSegmentsAreSplitAndItSaysSo) 
   // Chords: a straight piece with evenly spaced points needs one, so the 10 pieces are 10 chords.
   const std::string chords = stdoutOf("render " + scene.string() + " -o " + png + " --threads 1 --res 20x20" +
                                       " --set /geometry/chord_tolerance=0.05");
-  EXPECT_NE(chords.find("(10 of them traced as 10 round linear chords within 0.05 of the radius;"), std::string::npos)
+  EXPECT_NE(chords.find("(10 of them traced as 10 round linear chords within 0.05 of the radius and 0.1 pixel;"),
+            std::string::npos)
       << chords;
-  EXPECT_EQ(debug.find("chords"), std::string::npos) << debug;
+  // A bent segment needs more chords than pieces; 3x3 debug rays at 0.1 chords per ray pay for
+  // at most 0.9 extra chords, so it stays exact, and 0 means no limit.
+  const std::string bent = " --threads 1 --res 3x3 --set '/curves/0/points=[[-1,0,0],[-0.3,0.05,0],[0.3,-0.05,0],[1,0,0]]'";
+  const std::string exact = stdoutOf("render " + scene.string() + " -o " + png + bent +
+                                     " --set /geometry/chords_per_ray=0.1");
+  EXPECT_NE(exact.find("round curves traced exact: their "), std::string::npos) << exact;
+  EXPECT_EQ(exact.find("round linear chords"), std::string::npos) << exact;
+  const std::string noLimit = stdoutOf("render " + scene.string() + " -o " + png + bent +
+                                         " --set /geometry/chords_per_ray=0");
+  EXPECT_NE(noLimit.find("round linear chords"), std::string::npos) << noLimit;
 }
 
 }  // namespace

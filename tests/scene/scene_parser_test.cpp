@@ -90,9 +90,15 @@ TEST(SceneParser, GeometrySettings) {
   EXPECT_DOUBLE_EQ(ct::parseScene(R"({"geometry": {"split_refine_pieces_per_ray": 0.2}})", "g.json")
                        .geometry.splitRefinePiecesPerRay.value_or(-1.0),
                    0.2);
-  // Chords are asked for; exact curves by default.
-  EXPECT_EQ(s.geometry.chordTolerance, 0.0);
-  EXPECT_DOUBLE_EQ(ct::parseScene(R"({"geometry": {"chord_tolerance": 0.05}})", "g.json").geometry.chordTolerance, 0.05);
+  // Chords by default (within 5 % of the radius and a tenth of a pixel, paid for by 4 chords per ray).
+  EXPECT_EQ(s.geometry.chordTolerance, 0.05);
+  EXPECT_EQ(s.geometry.chordPixelTolerance, 0.1);
+  EXPECT_EQ(s.geometry.chordsPerRay, 4.0);
+  const ct::SceneDesc c = ct::parseScene(
+      R"({"geometry": {"chord_tolerance": 0, "chord_pixel_tolerance": 0.5, "chords_per_ray": 0}})", "g.json");
+  EXPECT_EQ(c.geometry.chordTolerance, 0.0);
+  EXPECT_EQ(c.geometry.chordPixelTolerance, 0.5);
+  EXPECT_EQ(c.geometry.chordsPerRay, 0.0);
   // Unset: the integrator's default (geometryOptionsFor).
   EXPECT_FALSE(
       ct::parseScene(R"({"geometry": {"split_max_pieces": 8}})", "g.json").geometry.splitRefinePiecesPerRay.has_value());
@@ -101,6 +107,7 @@ TEST(SceneParser, GeometrySettings) {
                           R"({"geometry": {"split_pieces_per_ray": -1}})",
                           R"({"geometry": {"split_refine_pieces_per_ray": -0.1}})",
                           R"({"geometry": {"chord_tolerance": -0.01}})", R"({"geometry": {"chord_tolerance": 2}})",
+                          R"({"geometry": {"chord_pixel_tolerance": -1}})", R"({"geometry": {"chords_per_ray": -1}})",
                           R"({"geometry": {"splitt": true}})"}) {
     try {
       ct::parseScene(bad, "g.json");
