@@ -196,6 +196,7 @@ std::vector<RawVariant> rawVariants(const Options& o, const CurveSplit& split) {
         {"merged_adaptive_low", true, 1, split, 0, 0},
         {"merged_linear_t02", true, 1, off, 0, 1, 0.02},
         {"merged_linear_t05", true, 1, off, 0, 1, 0.05},
+        {"merged_linear_t05_robust", true, 1, off, robust, 1, 0.05},
         {"merged_linear_t20", true, 1, off, 0, 1, 0.2},
     };
     v.insert(v.end(), more.begin(), more.end());

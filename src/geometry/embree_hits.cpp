@@ -254,8 +254,9 @@ void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t cur
                                         double uEmbree, const Vec3& x, const Vec3& d, const Vec3& ng,
                                         SurfaceHit& hit, bool chord) const {
   // One basis change for the projection and the evaluation (this runs once per curve hit).
+  // Chord hits come projected already (the CurveChords case of fillHit).
   const std::array<glm::dvec4, 4> bz = segmentBezier(b, prim);
-  const double u = projectOntoBezier(bz, x, uEmbree);
+  const double u = chord ? uEmbree : projectOntoBezier(bz, x, uEmbree);
   const SegmentPoint sp = evaluateBezierSegment(bz, u);
   const double speed1 = glm::length(sp.d1);
   const Vec3 tangent = speed1 > 0.0 && std::isfinite(speed1) ? sp.d1 / speed1 : anyPerpendicular(ng);

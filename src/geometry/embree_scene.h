@@ -201,7 +201,8 @@ class EmbreeTraceableScene final : public TraceableScene {
 
   // Hits (embree_hits.cpp).
   void fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceHit& hit) const;
-  /// chord: Embree hit a chord of the piece (x and ng are on the chord tube, u is the guess).
+  /// chord: Embree hit a chord of the piece (x and ng are on the chord tube, and u is already
+  /// the foot of x on the piece); else u is Embree's, the guess the projection starts from.
   void fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim, double u, const Vec3& x,
                     const Vec3& d, const Vec3& ng, SurfaceHit& hit, bool chord = false) const;
   /// An overlay line or cone from pa to pb (radii ra, rb; world space) hit at x, local u.
