@@ -68,16 +68,20 @@ void appendUniformPieces(const CurveBuffers& b, std::size_t s, int k, std::vecto
   }
 }
 
-/// Segment s of b as a polyline whose chords deviate from it by at most tol * max radius
-/// (the bound h^2/8 max|p''| of linear interpolation, |p''| <= 6 max |second differences|).
-void appendPolyline(const CurveBuffers& b, std::size_t s, double tol, bool firstOfCurve, bool lastOfCurve,
-                    std::vector<glm::vec4>& v, std::vector<std::uint32_t>& idx, std::vector<std::uint8_t>& flags) {
-  const std::array<glm::dvec4, 4> bz = segmentBezier(b, s);
+/// Chords per segment for the _tNN variants, written out here (not chords.h): the chords of a
+/// cubic deviate from it by at most h^2/8 max|p''|, |p''| <= 6 max |second differences|.
+int polylineChords(const std::array<glm::dvec4, 4>& bz, double tol) {
   const auto xyz = [](const glm::dvec4& q) { return glm::dvec3(q); };
   const double d2 = 6.0 * std::max(glm::length(xyz(bz[0]) - 2.0 * xyz(bz[1]) + xyz(bz[2])),
                                    glm::length(xyz(bz[1]) - 2.0 * xyz(bz[2]) + xyz(bz[3])));
   const double rmax = std::max(std::max(bz[0].w, bz[1].w), std::max(bz[2].w, bz[3].w));
-  const int n = std::clamp(static_cast<int>(std::ceil(std::sqrt(d2 / (8.0 * tol * rmax)))), 1, 64);
+  return std::clamp(static_cast<int>(std::ceil(std::sqrt(d2 / (8.0 * tol * rmax)))), 1, 64);
+}
+
+/// Bezier piece bz as n equal-parameter chords appended to a chain (a new chain when it is the
+/// curve's first piece), with the neighbour flags of round linear curves.
+void appendPolyline(const std::array<glm::dvec4, 4>& bz, int n, bool firstOfCurve, bool lastOfCurve,
+                    std::vector<glm::vec4>& v, std::vector<std::uint32_t>& idx, std::vector<std::uint8_t>& flags) {
   const auto at = [&](double t) {
     const double a = 1.0 - t;
     return a * a * a * bz[0] + 3.0 * a * a * t * bz[1] + 3.0 * a * t * t * bz[2] + t * t * t * bz[3];
@@ -189,10 +193,14 @@ RawScene::RawScene(const std::vector<const CurveBuffers*>& curves, const RawVari
       if (split.segmentCount() > 0) b = &split;
     }
     const bool linear = variant.linearTolerance > 0.0 && b->style == CurveStyle::Round && b->basis != CurveBasis::Linear;
-    if (linear) {
+    const bool chords = variant.chords.tolerance > 0.0 && curveChordCount(*b, variant.chords) > 0;
+    if (linear || chords) {
       Group& g = groupFor(CurveBasis::Linear, CurveStyle::Round);
       for (std::size_t s = 0; s < b->segmentCount(); ++s) {
-        appendPolyline(*b, s, variant.linearTolerance, s == 0, s + 1 == b->segmentCount(), g.vertices, g.indices, g.flags);
+        const std::array<glm::dvec4, 4> bz = segmentBezier(*b, s);
+        const int n = chords ? chordCount(bz, allowedChordDeviation(bz, variant.chords))
+                             : polylineChords(bz, variant.linearTolerance);
+        appendPolyline(bz, n, s == 0, s + 1 == b->segmentCount(), g.vertices, g.indices, g.flags);
       }
       continue;
     }

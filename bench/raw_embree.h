@@ -4,6 +4,7 @@
 // sampler, no allocation), with rtcIntersect1 and with coherent 8- and 16-ray
 // packets (4x2 / 4x4 pixel blocks).
 
+#include "geometry/chords.h"
 #include "geometry/curve_buffers.h"
 #include "geometry/curve_split.h"
 #include "scene/scene_desc.h"
@@ -46,6 +47,9 @@ struct RawVariant {
   /// > 0: round curves drawn as round linear polylines whose chords stay within this
   /// fraction of the segment's largest radius of the cubic (an approximation, not exact)
   double linearTolerance = 0.0;
+  /// tolerance > 0: round curves drawn as curvetrace's own chords of the split pieces
+  /// (geometry/chords.h, the same rule and counts), where curvetrace can draw them
+  ChordRule chords = {};
 };
 
 struct RawTrace {

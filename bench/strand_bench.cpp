@@ -160,7 +160,7 @@ void emit(const std::string& key, double v) { std::printf("%s %.6g\n", key.c_str
 /// `split`: the split curvetrace's build used (its budget's k* and refined ratio applied), so
 /// that the raw variants drawing "the same pieces" do; the _k variants take the rule alone at
 /// their ratio.
-std::vector<RawVariant> rawVariants(const Options& o, const CurveSplit& split) {
+std::vector<RawVariant> rawVariants(const Options& o, const CurveSplit& split, const ChordRule& chords) {
   const unsigned robust = RTC_SCENE_FLAG_ROBUST, compact = RTC_SCENE_FLAG_COMPACT;
   CurveSplit off;
   off.enabled = false;
@@ -179,6 +179,10 @@ std::vector<RawVariant> rawVariants(const Options& o, const CurveSplit& split) {
       {"merged_split8", true, 8, off, 0, 1},
       {"merged_adaptive", true, 1, split, 0, 1},
   };
+  if (chords.tolerance > 0.0) {  // curvetrace traces chords: the same ones, merged and per curve
+    v.push_back({"merged_chords", true, 1, split, 0, 1, 0.0, chords});
+    v.push_back({"merged_chords_robust", true, 1, split, robust, 1, 0.0, chords});
+  }
   if (o.raw == "full") {
     const std::vector<RawVariant> more{
         {"merged_native_robust", true, 1, off, robust, 1},
@@ -343,7 +347,10 @@ int runChild(const Options& o) {
     emit("ct_primary_cpu_mrays", ct1.cpu);
     double best = 0.0;
     std::string bestName;
-    for (const RawVariant& v : rawVariants(o, bs.split)) {
+    // curvetrace's chord rule, when its build used chords (its ray budget may refuse them).
+    ChordRule chords;
+    if (bs.chords > 0) chords = {geo.chordTolerance, geo.chordPixelTolerance, desc.camera, params.height};
+    for (const RawVariant& v : rawVariants(o, bs.split, chords)) {
       const double rssBefore = procStatusMiB("VmRSS:");
       const RawScene raw(curves, v, desc.camera, params.height, rt);
       emit("raw." + v.name + ".rss_mib", procStatusMiB("VmRSS:") - rssBefore);
