@@ -2,9 +2,9 @@
 // Round cubic pieces traced as round linear chords (geometry.chord_tolerance).
 //
 // Embree intersects a round linear segment (a cone between two spheres) in closed
-// form, several times faster than a round cubic, whose intersector iterates: on the
-// peers' strand fields camera rays traced 1.5-2.8x faster through chords within 5 % of
-// the radius than through the best exact pieces (docs/performance.md, "Ninth session").
+// form, a round cubic iteratively: on the peers' strand fields camera rays traced
+// 1.5-1.9x faster through chords within 5 % of the radius than through the best exact
+// pieces, and renders took 15-40 % less time (docs/performance.md, "Ninth session").
 // The chords only stand in for the surface Embree tests: every hit is projected back
 // onto the exact cubic for its parameter, tangent and shading normal, and the chords
 // of a curve form one chain whose joint spheres close the bends and the ends.
