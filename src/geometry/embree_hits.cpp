@@ -273,10 +273,10 @@ void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t cur
       if (chord) {
         // The surface Embree tested is the chord tube: rays start from it, along its
         // exact outward normal. Shading follows the exact tube, which may lie inside the
-        // chord tube by up to the chords' deviation: rays placed on it (hair exits) start
-        // that much further out.
-        // Beyond the end of the piece (the sphere that closes a chain or fills a kink) the
-        // exact surface is that sphere, as the caps of exact tubes are.
+        // chord tube by up to the chords' deviation, so rays placed on it (hair exits)
+        // start that much further out. Past the end of the piece (on the sphere that
+        // closes a chain or fills a kink) the exact surface is that sphere, as the caps
+        // of exact tubes are.
         const Vec3 rel = x - sp.p;
         const double along = glm::dot(rel, tangent);
         Vec3 n;

@@ -1,7 +1,8 @@
 #pragma once
 // TraceableScene on Embree 3.13: the static curves merged into one curve geometry
 // per Embree curve type (basis, cross-section and, for flat curves, tessellation
-// rate), one geometry per moving curve, except that curves sharing one motion (a
+// rate; round curves as one round-linear geometry of chords when the render's rays
+// pay for them, chords.h), one geometry per moving curve, except that curves sharing one motion (a
 // model's strands) are drawn like static ones in a scene of their own that one
 // motion-blurred Embree instance moves, one sphere geometry for all end
 // caps, kink joints and overlay points, one round-linear geometry for all
@@ -54,7 +55,7 @@ class EmbreeTraceableScene final : public TraceableScene {
   enum class GeomKind : std::uint8_t { Curve, CurveGroup, CurveChords, AuxSpheres, OverlayLines, OverlayCones, ObjectSpheres, Quads, Mesh, Instance };
   struct GeomInfo {
     GeomKind kind;
-    std::uint32_t index;  ///< curve index (Curve), group index (CurveGroup), mesh index (Mesh) or instance index (Instance)
+    std::uint32_t index;  ///< curve index (Curve), group index (CurveGroup, CurveChords), mesh index (Mesh) or instance index (Instance)
     std::int32_t part = -1;  ///< index into m_moving for geometry that moves (embree_motion.cpp)
   };
   struct CurveInfo {

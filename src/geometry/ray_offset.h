@@ -20,6 +20,12 @@
 // a neighbour that is not touching it: no leak. Only surfaces closer than eps to
 // the hit point (touching contact) can be skipped.
 //
+// Round curves traced as chords (chords.h) have two surfaces: the chord tube Embree
+// tests and the exact tube shading uses, at most the chords' deviation apart. A hit is
+// placed on the chord tube with its exact normal, so the rule holds there; a point put
+// on the exact tube (a hair fibre's exit) may be inside the chord tube, so spawnRay adds
+// SurfaceHit::surfaceSlack, twice the deviation bound, to the offset of chord hits.
+//
 // Ray-facing flat curves have no fixed surface: the ribbon turns to face every
 // ray. They are treated the same way, with the normal facing the incoming ray
 // (the ribbon's plane for that ray). A new ray sees the ribbon turned towards

@@ -69,7 +69,8 @@ struct IntegratorDesc {
 
 /// How curves are handed to the ray-tracing backend (`"geometry"` in a scene file). Long cubic
 /// segments are drawn as shorter exact pieces (geometry/curve_split.h): the image does not
-/// change, tracing gets faster and the build slower (docs/performance.md).
+/// change, tracing gets faster and the build slower (docs/performance.md). Round pieces are
+/// then traced as round linear chords within a stated tolerance (geometry/chords.h).
 struct GeometryDesc {
   bool split = true;
   double splitLengthRatio = 16.0;   ///< target piece length, in units of the segment's largest radius
