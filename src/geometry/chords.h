@@ -51,7 +51,7 @@ std::size_t curveChordCount(const CurveBuffers& b, const ChordRule& rule);
 /// Upper bound of the deviation of n equal-parameter chords from the piece (world units).
 double chordDeviationBound(const std::array<glm::dvec4, 4>& bezier, int n);
 
-/// The piece at parameter u (x, y, z, r).
-glm::dvec4 bezierPoint(const std::array<glm::dvec4, 4>& bezier, double u);
+/// The largest radius of a Bezier piece's control points (x, y, z, r).
+double largestControlRadius(const std::array<glm::dvec4, 4>& bezier);
 
 }  // namespace ct

@@ -289,8 +289,7 @@ void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t cur
         }
         setFrame(hit, x, ng, n, tangent);
         hit.across = static_cast<float>(acrossOf(radial, tangent, d));
-        const double rmax = std::max(std::max(bz[0].w, bz[1].w), std::max(bz[2].w, bz[3].w));
-        hit.surfaceSlack = static_cast<float>(2.0 * m_chordRule.tolerance * rmax);
+        hit.surfaceSlack = static_cast<float>(2.0 * m_chordRule.tolerance * largestControlRadius(bz));
         return;
       }
       if (b.basis == CurveBasis::Linear) {

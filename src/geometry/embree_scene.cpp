@@ -838,7 +838,8 @@ void EmbreeTraceableScene::makeChords(CurveGroup& group) {
     for (int k = 0; k < n; ++k) {
       const std::size_t c = group.chordFirst[s] + static_cast<std::size_t>(k);
       group.chordIndices[c] = chainAt + static_cast<std::uint32_t>(k);
-      group.chordVertices[chainAt + k + 1] = glm::vec4(bezierPoint(bz, static_cast<double>(k + 1) / n));
+      const SegmentPoint end = evaluateBezierSegment(bz, static_cast<double>(k + 1) / n);
+      group.chordVertices[chainAt + k + 1] = glm::vec4(glm::vec3(end.p), static_cast<float>(end.r));
       const bool left = !(starts[s] && k == 0), right = !(endsChain && k + 1 == n);
       group.chordFlags[c] = static_cast<std::uint8_t>((left ? kNeighborLeft : 0) | (right ? kNeighborRight : 0));
       group.chordPiece[c] = static_cast<std::uint32_t>(s);

@@ -8,9 +8,6 @@
 
 namespace ct {
 
-namespace {
-
-/// 6 max_i |b_i - 2 b_{i+1} + b_{i+2}|: bounds |p''(u)| of a cubic Bezier.
 double secondDerivativeBound(const std::array<glm::dvec4, 4>& bz) {
   double d2 = 0.0;
   for (std::size_t i = 0; i < 2; ++i) {
@@ -18,6 +15,8 @@ double secondDerivativeBound(const std::array<glm::dvec4, 4>& bz) {
   }
   return d2;
 }
+
+namespace {
 
 /// Shortest distance from p to the box (0 inside).
 double distanceToBox(const Vec3& p, const Vec3& lo, const Vec3& hi) {

@@ -37,6 +37,9 @@ int prepareFlatCurve(CurveBuffers& b, const CameraDesc& camera, int imageHeight)
 /// max over segments of max|p''| / (8 rate^2) (world units).
 double flatChordDeviation(const CurveBuffers& b, int rate);
 
+/// 6 max_i |b_i - 2 b_{i+1} + b_{i+2}| over the axis (x, y, z): bounds |p''(u)| of a cubic Bezier.
+double secondDerivativeBound(const std::array<glm::dvec4, 4>& bz);
+
 /// World size of a pixel at the control-point box of a Bezier piece (x, y, z, r), as the rule
 /// above measures it; 0 when the eye is inside the box.
 double pixelSizeAt(const std::array<glm::dvec4, 4>& bz, const CameraDesc& camera, int imageHeight);
