@@ -3,7 +3,7 @@
 //
 // Embree intersects a round linear segment (a cone between two spheres) in closed
 // form, a round cubic iteratively: on the peers' strand fields camera rays traced
-// 1.5-1.9x faster through chords within 5 % of the radius than through the best exact
+// 1.6-1.7x faster through chords within 2-20 % of the radius than through the best exact
 // pieces, and renders took 15-40 % less time (docs/performance.md, "Ninth session").
 // The chords only stand in for the surface Embree tests: every hit is projected back
 // onto the exact cubic for its parameter, tangent and shading normal, and the chords
