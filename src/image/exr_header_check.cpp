@@ -6,6 +6,7 @@
 // header. All integers are little-endian.
 #include "image/exr_header_check.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <fstream>
@@ -19,6 +20,10 @@ constexpr std::array<unsigned char, 4> kMagic{0x76, 0x2f, 0x31, 0x01};
 constexpr std::uint32_t kMultiPartBit = 0x1000;
 constexpr std::size_t kMaxNameLength = 255;  // long-name files; short names are <= 31
 constexpr int kMaxParts = 1 << 16;
+// A tile of up to this many values is accepted whatever the image's size.
+constexpr std::uint64_t kSmallTileValues = std::uint64_t{1} << 20;
+// OpenEXR allocates a few tile buffers at once (two per thread); a tile must leave room.
+constexpr std::uint64_t kTileBuffers = 8;
 
 std::int32_t littleInt32(const unsigned char* b) {
   const std::uint32_t u = static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
@@ -62,6 +67,8 @@ class HeaderWalker {
     bool first = true;
     std::int64_t width = 0, height = 0, channels = 0;
     bool haveWindow = false;
+    std::int64_t tileWidth = 0, tileHeight = 0;
+    bool haveTiles = false;
     for (;;) {
       if (!readName(name, "an attribute name")) return false;
       if (name.empty()) break;
@@ -80,6 +87,28 @@ class HeaderWalker {
         width = static_cast<std::int64_t>(littleInt32(b + 8)) - littleInt32(b) + 1;
         height = static_cast<std::int64_t>(littleInt32(b + 12)) - littleInt32(b + 4) + 1;
         haveWindow = true;
+      } else if (type == "tiledesc" && name == "tiles") {
+        // OpenEXR allocates its tile buffers (several, for its threads) by the tile size
+        // stated here, before it reads a pixel: the fuzzer's 774-byte file of a 4x4 image
+        // claimed 2x83886082 tiles, and OpenEXR asked for four 1 GB buffers opening it
+        // (fuzz/regressions/image/oom-cfd8...). Modes outside the format are refused too,
+        // rather than left to whatever the library makes of them.
+        if (size != 9) return fail("attribute 'tiles' has " + std::to_string(size) + " bytes (a tile description has 9)");
+        unsigned char b[9];
+        if (!readBytes(b, 9, "the tile description")) return false;
+        tileWidth = littleInt32(b);
+        tileHeight = littleInt32(b + 4);
+        const int levelMode = b[8] & 0x0f;
+        const int roundingMode = b[8] >> 4;
+        if (levelMode > 2) {
+          return fail("tile description with level mode " + std::to_string(levelMode) +
+                      " (0 one level, 1 mipmap, 2 ripmap)");
+        }
+        if (roundingMode > 1) {
+          return fail("tile description with rounding mode " + std::to_string(roundingMode) +
+                      " (0 round down, 1 round up)");
+        }
+        haveTiles = true;
       } else if (type == "chlist") {
         std::vector<unsigned char> list(static_cast<std::size_t>(size));
         if (!readBytes(list.data(), list.size(), "the channel list")) return false;
@@ -93,12 +122,33 @@ class HeaderWalker {
       }
     }
     empty = first;
+    const std::uint64_t channelCount = static_cast<std::uint64_t>(channels > 0 ? channels : 1);
+    if (haveTiles) {
+      if (tileWidth <= 0 || tileHeight <= 0) {
+        return fail("tiles of " + std::to_string(tileWidth) + "x" + std::to_string(tileHeight) + " pixels");
+      }
+      // A tile may be larger than the image (64x64 tiles of a 4x4 image are legal), but
+      // not by more than a small allowance, and not near the limit of one read.
+      const std::uint64_t tileValues =
+          static_cast<std::uint64_t>(tileWidth) * static_cast<std::uint64_t>(tileHeight) * channelCount;
+      const std::uint64_t windowValues =
+          haveWindow && width > 0 && height > 0
+              ? static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) * channelCount
+              : 0;
+      const std::uint64_t allowed = std::min(maxValues / kTileBuffers, std::max(windowValues, kSmallTileValues));
+      if (tileValues > allowed) {
+        return fail("tiles too large to read: " + std::to_string(tileWidth) + "x" + std::to_string(tileHeight) +
+                    " with " + std::to_string(channels) + " channels for a " + std::to_string(width) + "x" +
+                    std::to_string(height) + " data window (at most " + std::to_string(allowed) +
+                    " values per tile)");
+      }
+    }
     if (haveWindow) {
       if (width <= 0 || height <= 0) {
         return fail("data window of " + std::to_string(width) + "x" + std::to_string(height) + " pixels");
       }
-      const std::uint64_t values = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) *
-                                   static_cast<std::uint64_t>(channels > 0 ? channels : 1);
+      const std::uint64_t values =
+          static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) * channelCount;
       if (values > maxValues) {
         return fail("image too large to read: " + std::to_string(width) + "x" + std::to_string(height) + " with " +
                     std::to_string(channels) + " channels (at most " + std::to_string(maxValues) + " values)");
@@ -106,8 +156,7 @@ class HeaderWalker {
       // OpenEXR allocates and clears a line buffer of up to 32 rows (PIZ, PXR24, B44) when
       // the file is opened, before any pixel is read: bound the rows, not only the total.
       constexpr std::uint64_t kRowsPerBlock = 32;
-      const std::uint64_t rowValues =
-          static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(channels > 0 ? channels : 1);
+      const std::uint64_t rowValues = static_cast<std::uint64_t>(width) * channelCount;
       if (rowValues * kRowsPerBlock > maxValues) {
         return fail("image rows too wide to read: " + std::to_string(width) + "x" + std::to_string(height) +
                     " with " + std::to_string(channels) + " channels (at most " +

@@ -4,7 +4,8 @@
 // claims 1 GB makes it allocate and fill that gigabyte (minutes under load), and a data
 // window of 2^31 x 2^31 pixels makes it allocate offset tables of that size. Here every
 // attribute must lie inside the file, and each part's data window times its channels must
-// stay within a limit, so such files fail at once with a message.
+// stay within a limit, and a tile description must name a level and rounding mode the
+// format has, with tiles within the same limit, so such files fail at once with a message.
 
 #include <cstdint>
 #include <string>

@@ -342,3 +342,77 @@ TEST(ImageIo, ExrAttributeClaimingMoreThanTheFileIsRefused) {
     EXPECT_NE(std::string(e.what()).find("claims"), std::string::npos) << e.what();
   }
 }
+
+TEST(ImageIo, ExrTileDescriptionOutsideTheFormatIsRefusedBeforeOpenExrReadsIt) {
+  // The image fuzzer's 774-byte tiled EXR (a 4x4 checker in 2x2 tiles, written by oiiotool)
+  // with its tile height mutated to 83886082: OpenEXR allocated four 1 GB tile buffers
+  // opening it, OpenImageIO another 2 GB.
+  const std::string found = std::string(CT_SOURCE_DIR) +
+                            "/fuzz/regressions/image/oom-cfd8d95391f8e410c0010ae5cbcd6b97ae871bc9";
+  const std::string bytes = fileBytes(found);
+  const std::string attribute("tiles\0tiledesc\0\x09\0\0\0", 19);
+  const std::size_t at = bytes.find(attribute);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t desc = at + attribute.size();  // x size, y size (int32 LE), mode byte
+  ASSERT_EQ(bytes.substr(desc, 9), std::string("\x02\0\0\0\x02\0\0\x05\0", 9)) << "not the input the fuzzer found";
+
+  TempDir dir("exrtiles");
+  auto variant = [&](const std::string& name, auto edit) {
+    std::string b = bytes;
+    edit(b);
+    const std::string path = (dir / name).string();
+    writeBytes(path, b);
+    return path;
+  };
+  auto put32 = [](std::string& b, std::size_t pos, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) b[pos + i] = static_cast<char>(v >> (8 * i) & 0xff);
+  };
+  auto expectRefused = [&](const std::string& path, const std::string& why) {
+    const std::string message = readError(path);
+    EXPECT_NE(message.find(path + ": corrupt or unreadable OpenEXR file: "), std::string::npos) << message;
+    EXPECT_NE(message.find(why), std::string::npos) << message;
+  };
+
+  expectRefused(variant("found.exr", [](std::string&) {}),
+                "tiles too large to read: 2x83886082 with 3 channels for a 4x4 data window "
+                "(at most 1048576 values per tile)");
+  expectRefused(variant("zero.exr", [&](std::string& b) { put32(b, desc, 0); }), "tiles of 0x83886082 pixels");
+  auto fixed = [&](std::string& b) { put32(b, desc + 4, 2); };
+  expectRefused(variant("level.exr", [&](std::string& b) { fixed(b); b[desc + 8] = '\x05'; }),
+                "tile description with level mode 5 (0 one level, 1 mipmap, 2 ripmap)");
+  expectRefused(variant("rounding.exr", [&](std::string& b) { fixed(b); b[desc + 8] = '\x20'; }),
+                "tile description with rounding mode 2 (0 round down, 1 round up)");
+
+  // The controls: the tile height put back reads as the 4x4 checker oiiotool drew (with
+  // either rounding mode, which one level does not use), so the check refuses the lies and
+  // nothing else; a 1024x1024 tile of a 4x4 image is within the allowance.
+  for (const char mode : {'\x00', '\x10'}) {
+    const std::string path = variant(std::string("mode") + std::to_string(int(mode)) + ".exr", [&](std::string& b) {
+      fixed(b);
+      b[desc + 8] = mode;
+    });
+    const ct::Image image = ct::readImage(path);
+    ASSERT_EQ(image.width, 4);
+    ASSERT_EQ(image.height, 4);
+    ASSERT_EQ(image.channels.size(), 3u);
+    for (int y = 0; y < 4; ++y) {
+      for (int x = 0; x < 4; ++x) {
+        const float expected = ((x / 2 + y / 2) % 2 == 0) ? image.at(0, 0, 0) : image.at(2, 0, 0);
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(image.at(x, y, c), expected) << x << "," << y << "," << c;
+      }
+    }
+    EXPECT_NE(image.at(0, 0, 0), image.at(2, 0, 0)) << "not a checker";
+  }
+  // The allowance for tiles larger than the image is 2^20 values: 512x512 tiles of three
+  // channels pass this check (OpenEXR then fails on the 2x2 tiles the data was written in,
+  // with its own message), 1024x1024 do not.
+  auto square = [&](std::uint32_t side) {
+    return variant("square" + std::to_string(side) + ".exr", [&](std::string& b) {
+      put32(b, desc, side);
+      put32(b, desc + 4, side);
+    });
+  };
+  const std::string within = square(512);
+  EXPECT_EQ(readError(within).find("tiles too large"), std::string::npos) << readError(within);
+  expectRefused(square(1024), "tiles too large to read: 1024x1024 with 3 channels");
+}
