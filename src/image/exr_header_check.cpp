@@ -33,6 +33,26 @@ std::int32_t littleInt32(const unsigned char* b) {
   return v;
 }
 
+/// The size of a value of one of OpenEXR's fixed-size attribute types, -1 for the
+/// others (strings, lists, previews, and types this check does not know).
+int fixedValueSize(const std::string& type) {
+  struct Fixed {
+    const char* type;
+    int size;
+  };
+  static constexpr Fixed kFixed[] = {
+      {"box2i", 16},        {"box2f", 16},     {"chromaticities", 32}, {"compression", 1}, {"deepImageState", 1},
+      {"double", 8},        {"envmap", 1},     {"float", 4},           {"int", 4},         {"keycode", 28},
+      {"lineOrder", 1},     {"m33f", 36},      {"m33d", 72},           {"m44f", 64},       {"m44d", 128},
+      {"rational", 8},      {"tiledesc", 9},   {"timecode", 8},        {"v2i", 8},         {"v2f", 8},
+      {"v2d", 16},          {"v3i", 12},       {"v3f", 12},            {"v3d", 24},
+  };
+  for (const Fixed& f : kFixed) {
+    if (type == f.type) return f.size;
+  }
+  return -1;
+}
+
 class HeaderWalker {
  public:
   HeaderWalker(std::ifstream& in, std::uint64_t fileSize) : m_in(in), m_size(fileSize) {}
@@ -81,7 +101,16 @@ class HeaderWalker {
         return fail("attribute '" + name + "' claims " + std::to_string(size) + " bytes at offset " +
                     std::to_string(m_pos) + ", but the file has " + std::to_string(m_size));
       }
-      if (type == "box2i" && name == "dataWindow" && size == 16) {
+      // OpenEXR reads a value of a fixed-size type by its type, whatever size the file
+      // states, and the rest of the header from where that leaves it: a float attribute
+      // claiming 83 bytes hid a tile description from this walk that OpenEXR then read
+      // (fuzz/regressions/image/oom-b749...). So the stated size must be the type's.
+      const int fixed = fixedValueSize(type);
+      if (fixed >= 0 && size != fixed) {
+        return fail("attribute '" + name + "' of type " + type + " has " + std::to_string(size) + " bytes (a " +
+                    type + " has " + std::to_string(fixed) + ")");
+      }
+      if (type == "box2i" && name == "dataWindow") {
         unsigned char b[16];
         if (!readBytes(b, 16, "the data window")) return false;
         width = static_cast<std::int64_t>(littleInt32(b + 8)) - littleInt32(b) + 1;
@@ -93,7 +122,6 @@ class HeaderWalker {
         // claimed 2x83886082 tiles, and OpenEXR asked for four 1 GB buffers opening it
         // (fuzz/regressions/image/oom-cfd8...). Modes outside the format are refused too,
         // rather than left to whatever the library makes of them.
-        if (size != 9) return fail("attribute 'tiles' has " + std::to_string(size) + " bytes (a tile description has 9)");
         unsigned char b[9];
         if (!readBytes(b, 9, "the tile description")) return false;
         tileWidth = littleInt32(b);
@@ -109,14 +137,57 @@ class HeaderWalker {
                       " (0 round down, 1 round up)");
         }
         haveTiles = true;
+      } else if (type == "int" && name == "chunkCount") {
+        // A multi-part file's offset table has this many 8-byte entries, in the file,
+        // allocated before they are read.
+        unsigned char b[4];
+        if (!readBytes(b, 4, "the chunk count")) return false;
+        const std::int64_t count = littleInt32(b);
+        if (count < 0 || static_cast<std::uint64_t>(count) * 8 > m_size) {
+          return fail("a chunk count of " + std::to_string(count) + " (8 bytes each) in a file of " +
+                      std::to_string(m_size) + " bytes");
+        }
       } else if (type == "chlist") {
         std::vector<unsigned char> list(static_cast<std::size_t>(size));
         if (!readBytes(list.data(), list.size(), "the channel list")) return false;
-        // name '\0' then 16 bytes (type, linear flag, reserved, x and y sampling) per channel.
-        for (std::size_t i = 0; i < list.size() && list[i] != 0; ++channels) {
+        // name '\0' then 16 bytes (type, linear flag, reserved, x and y sampling) per
+        // channel, ended by an empty name. OpenEXR reads until that empty name, so it must
+        // be the list's last byte, not somewhere past the stated size.
+        std::size_t i = 0;
+        for (; i < list.size() && list[i] != 0; ++channels) {
           while (i < list.size() && list[i] != 0) ++i;
           i += 1 + 16;
         }
+        if (i + 1 != list.size()) {
+          return fail("attribute '" + name + "': the channel list does not end at its stated " +
+                      std::to_string(size) + " bytes");
+        }
+      } else if (type == "stringvector") {
+        // Each string is an int32 length and its bytes; OpenEXR sizes the string by that
+        // length before reading it.
+        std::vector<unsigned char> list(static_cast<std::size_t>(size));
+        if (!readBytes(list.data(), list.size(), "a string vector")) return false;
+        for (std::size_t i = 0; i < list.size();) {
+          const std::int64_t length = i + 4 <= list.size() ? littleInt32(list.data() + i) : -1;
+          if (length < 0 || i + 4 + static_cast<std::uint64_t>(length) > list.size()) {
+            return fail("attribute '" + name + "': a string of the string vector runs past its stated " +
+                        std::to_string(size) + " bytes");
+          }
+          i += 4 + static_cast<std::size_t>(length);
+        }
+      } else if (type == "preview") {
+        // Width and height (uint32), then 4 bytes per pixel, allocated by the stated size.
+        unsigned char b[8];
+        if (size < 8 || !readBytes(b, 8, "a preview image")) {
+          return fail("attribute '" + name + "' of type preview has " + std::to_string(size) + " bytes");
+        }
+        const std::uint64_t w = static_cast<std::uint32_t>(littleInt32(b));
+        const std::uint64_t h = static_cast<std::uint32_t>(littleInt32(b + 4));
+        if (8 + 4 * w * h != static_cast<std::uint64_t>(size)) {
+          return fail("attribute '" + name + "': a " + std::to_string(w) + "x" + std::to_string(h) +
+                      " preview image in " + std::to_string(size) + " bytes");
+        }
+        if (!skip(static_cast<std::uint64_t>(size) - 8)) return fail("file ends inside attribute '" + name + "'");
       } else if (!skip(static_cast<std::uint64_t>(size))) {
         return fail("file ends inside attribute '" + name + "'");
       }

@@ -416,3 +416,108 @@ TEST(ImageIo, ExrTileDescriptionOutsideTheFormatIsRefusedBeforeOpenExrReadsIt) {
   EXPECT_EQ(readError(within).find("tiles too large"), std::string::npos) << readError(within);
   expectRefused(square(1024), "tiles too large to read: 1024x1024 with 3 channels");
 }
+
+namespace {
+
+/// `bytes` (an EXR we wrote) with one attribute added at the start of its header and the
+/// offset table moved by as much, so that the file stays readable when the value is sound.
+std::string withExrAttribute(const std::string& bytes, const std::string& name, const std::string& type,
+                             const std::string& value, std::int64_t statedSize = -1) {
+  auto get64 = [&](std::size_t pos) {
+    std::uint64_t v = 0;
+    for (int i = 7; i >= 0; --i) v = v << 8 | static_cast<unsigned char>(bytes[pos + i]);
+    return v;
+  };
+  // The header ends with an empty name after the last attribute: walk it like the spec.
+  std::size_t p = 8;
+  for (;;) {
+    const std::size_t nameEnd = bytes.find('\0', p);
+    if (nameEnd == p) break;
+    const std::size_t typeEnd = bytes.find('\0', nameEnd + 1);
+    std::uint32_t size = 0;
+    for (int i = 3; i >= 0; --i) size = size << 8 | static_cast<unsigned char>(bytes[typeEnd + 1 + i]);
+    p = typeEnd + 5 + size;
+  }
+  const std::size_t table = p + 1;
+  const std::size_t chunks = (get64(table) - table) / 8;  // the first chunk follows the table
+  std::string attribute = name + '\0' + type + '\0';
+  const std::uint32_t size = statedSize >= 0 ? static_cast<std::uint32_t>(statedSize) : static_cast<std::uint32_t>(value.size());
+  for (int i = 0; i < 4; ++i) attribute.push_back(static_cast<char>(size >> (8 * i) & 0xff));
+  attribute += value;
+  std::string out = bytes.substr(0, 8) + attribute + bytes.substr(8);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    const std::size_t at = table + attribute.size() + 8 * c;
+    const std::uint64_t moved = get64(table + 8 * c) + attribute.size();
+    for (int i = 0; i < 8; ++i) out[at + i] = static_cast<char>(moved >> (8 * i) & 0xff);
+  }
+  return out;
+}
+
+std::string le32(std::uint32_t v) {
+  std::string s;
+  for (int i = 0; i < 4; ++i) s.push_back(static_cast<char>(v >> (8 * i) & 0xff));
+  return s;
+}
+
+}  // namespace
+
+TEST(ImageIo, ExrAttributeValuesAreCheckedTheWayOpenExrReadsThem) {
+  TempDir dir("exrvalues");
+  const std::string good = (dir / "good.exr").string();
+  const ct::Image written = randomImage(4, 3, {"R", "G", "B"}, 13, 0.0f, 1.0f);
+  ct::writeImage(good, written);
+  const std::string bytes = fileBytes(good);
+  int n = 0;
+  auto file = [&](const std::string& b) {
+    const std::string path = (dir / ("v" + std::to_string(n++) + ".exr")).string();
+    writeBytes(path, b);
+    return path;
+  };
+  auto expectRefused = [&](const std::string& path, const std::string& why) {
+    const std::string message = readError(path);
+    EXPECT_NE(message.find(path + ": corrupt or unreadable OpenEXR file: " + why), std::string::npos) << message;
+  };
+  auto expectReads = [&](const std::string& path) {
+    try {
+      const ct::Image image = ct::readImage(path);
+      EXPECT_EQ(image.width, 4);
+      EXPECT_EQ(image.pixels, ct::readImage(good).pixels);
+    } catch (const ct::ImageError& e) {
+      ADD_FAILURE() << e.what();
+    }
+  };
+
+  // The controls: sound values of each kind checked read back as the image written.
+  expectReads(file(withExrAttribute(bytes, "ct:f", "float", le32(0x3f800000u))));
+  expectReads(file(withExrAttribute(bytes, "ct:names", "stringvector", le32(2) + "ab" + le32(3) + "cde" + le32(0))));
+  expectReads(file(withExrAttribute(bytes, "ct:preview", "preview", le32(2) + le32(1) + std::string(8, '\x7f'))));
+
+  // The image fuzzer's file: a float that claims 83 bytes, hiding a tile description
+  // from a walk that trusts sizes while OpenEXR, reading 4, went on to read it.
+  const std::string found = std::string(CT_SOURCE_DIR) +
+                            "/fuzz/regressions/image/oom-b74974a6e119e1383b013f8bcdb8d8357988f754";
+  const std::string copy = file(fileBytes(found));
+  expectRefused(copy, "attribute 'screenWindowWidth' of type float has 83 bytes (a float has 4)");
+
+  expectRefused(file(withExrAttribute(bytes, "ct:f", "float", le32(1) + le32(2))),
+                "attribute 'ct:f' of type float has 8 bytes (a float has 4)");
+  expectRefused(file(withExrAttribute(bytes, "ct:names", "stringvector", le32(2) + "ab" + le32(0x40000000u) + "cde")),
+                "attribute 'ct:names': a string of the string vector runs past its stated 13 bytes");
+  expectRefused(file(withExrAttribute(bytes, "ct:preview", "preview", le32(1000) + le32(1000) + std::string(8, 'x'))),
+                "attribute 'ct:preview': a 1000x1000 preview image in 16 bytes");
+  expectRefused(file(withExrAttribute(bytes, "chunkCount", "int", le32(0x10000000u))),
+                "a chunk count of 268435456 (8 bytes each) in a file of ");
+
+  // A channel list whose end marker is gone: OpenEXR would read channels past it.
+  std::string open = bytes;
+  const std::string channels("channels\0chlist\0", 16);
+  const std::size_t at = open.find(channels);
+  ASSERT_NE(at, std::string::npos);
+  std::uint32_t size = 0;
+  for (int i = 3; i >= 0; --i) size = size << 8 | static_cast<unsigned char>(open[at + channels.size() + i]);
+  const std::size_t last = at + channels.size() + 4 + size - 1;
+  ASSERT_EQ(open[last], '\0');
+  open[last] = 'X';
+  expectRefused(file(open), "attribute 'channels': the channel list does not end at its stated " +
+                                std::to_string(size) + " bytes");
+}
