@@ -47,8 +47,13 @@ bool writeFile(const std::string& path, const std::uint8_t* data, std::size_t si
 }
 
 // The diff's FLIP and noise test are O(pixels); big decoded images only go through
-// the reader so that one input cannot take longer than libFuzzer's timeout.
-constexpr std::size_t kMaxDiffValues = std::size_t{1} << 16;
+// the reader so that one input cannot take longer than libFuzzer's timeout. This build
+// runs FLIP about 100x slower than Release (a 147x147 HDR diff of 14 exposures: 77 s
+// against 0.6 s), so the diff gets at most 2^12 values, seen by an observer of 16 pixels
+// per degree (FLIP's kernels shrink with it; the code run is the same): the worst case,
+// 32 exposures twice, takes 5 s (9 s of CPU) on this machine.
+constexpr std::size_t kMaxDiffValues = std::size_t{1} << 12;
+constexpr double kFuzzPixelsPerDegree = 16.0;
 
 }  // namespace
 
@@ -73,6 +78,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ct::Image b = a;
     for (std::size_t i = 0; i < b.pixels.size(); i += 7) b.pixels[i] = std::nextafter(b.pixels[i], 2.0f) * 1.5f;
     ct::DiffOptions options;
+    options.pixelsPerDegree = kFuzzPixelsPerDegree;
     options.hdrInput = std::strcmp(ext, ".exr") == 0;
     const ct::DiffInputs inputs{"a" + std::string(ext), "b" + std::string(ext)};
     for (const ct::Image* other : {&a, static_cast<const ct::Image*>(&b)}) {

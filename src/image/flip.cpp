@@ -297,10 +297,12 @@ std::vector<float> flipOfLinear(const std::vector<float>& ref, const std::vector
 constexpr std::array<double, 6> kAces{0.6 * 0.6 * 2.51, 0.6 * 0.03, 0.0,
                                       0.6 * 0.6 * 2.43, 0.6 * 0.59, 0.14};
 
-float toneMap(float x) {
-  const double v = std::max(0.0f, x);
-  const double r =
-      (kAces[0] * v * v + kAces[1] * v + kAces[2]) / (kAces[3] * v * v + kAces[4] * v + kAces[5]);
+float toneMap(double x) {
+  const double v = std::max(0.0, x);  // NaN -> 0
+  // Above 1 the fit is evaluated in 1 / v, so that a bright pixel at a long exposure
+  // (3e38 x 2^147) reaches the fit's limit instead of inf / inf.
+  const double r = v <= 1.0 ? (kAces[0] * v * v + kAces[1] * v + kAces[2]) / (kAces[3] * v * v + kAces[4] * v + kAces[5])
+                            : (kAces[0] + (kAces[1] + kAces[2] / v) / v) / (kAces[3] + (kAces[4] + kAces[5] / v) / v);
   return static_cast<float>(std::clamp(r, 0.0, 1.0));
 }
 
@@ -360,12 +362,16 @@ HdrFlipResult hdrFlip(const std::vector<float>& referenceLinear,
     r.startExposure = std::log2(x85 / lumMax);
     r.stopExposure = std::log2(x85 / median);
   }
-  r.exposures = std::max(2, static_cast<int>(std::ceil(r.stopExposure - r.startExposure)));
+  // One exposure per stop, as in the paper, up to kMaxHdrFlipExposures: past that the
+  // steps widen. Without the bound a float image spanning 1e-44 to 3e38 took 275 LDR-FLIPs
+  // (3.4 s for 147x147 pixels in Release, minutes in the fuzz build).
+  const double stops = std::ceil(r.stopExposure - r.startExposure);
+  r.exposures = stops >= kMaxHdrFlipExposures ? kMaxHdrFlipExposures : std::max(2, static_cast<int>(stops));
   const double step = (r.stopExposure - r.startExposure) / (r.exposures - 1);
   r.map.assign(npix, 0.0f);
   std::vector<float> ref(npix * 3), test(npix * 3);
   for (int e = 0; e < r.exposures; ++e) {
-    const float scale = static_cast<float>(std::exp2(r.startExposure + e * step));
+    const double scale = std::exp2(r.startExposure + e * step);
     for (std::size_t i = 0; i < npix * 3; ++i) {
       ref[i] = toneMap(scale * referenceLinear[i]);
       test[i] = toneMap(scale * testLinear[i]);

@@ -18,6 +18,10 @@ std::vector<float> ldrFlip(const std::vector<float>& referenceSrgb,
                            const std::vector<float>& testSrgb, int width, int height,
                            double pixelsPerDegree = kDefaultPixelsPerDegree);
 
+/// The most exposures HDR-FLIP evaluates: a bracket of more stops is spread over this
+/// many (no rendered image spans 32 stops from its median to its brightest pixel).
+inline constexpr int kMaxHdrFlipExposures = 32;
+
 /// HDR-FLIP result: the per-pixel maximum of LDR-FLIP over an exposure bracket.
 struct HdrFlipResult {
   std::vector<float> map;

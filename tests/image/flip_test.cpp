@@ -156,6 +156,33 @@ TEST(Flip, HdrExposureBracketFollowsToneMapper) {
   EXPECT_GT(meanOf(r.map), 0.01);
 }
 
+TEST(Flip, HdrExposureBracketOfMoreThan32StopsIsSpreadOver32Exposures) {
+  // One pixel at 3e38 among 1e-38: the bracket spans about 254 stops. The fuzzer's file of
+  // such a range took 275 LDR-FLIPs before the bound.
+  const int w = 9, h = 9;
+  std::vector<float> ref(w * h * 3, 1e-38f);
+  for (int c = 0; c < 3; ++c) ref[c] = 3e38f;
+  std::vector<float> test = ref;
+  test[3 * 40] *= 4.0f;  // a dim pixel made brighter: seen only at the long exposures
+  const ct::HdrFlipResult r = ct::hdrFlip(ref, test, w, h);
+  EXPECT_GT(r.stopExposure - r.startExposure, 250.0);
+  EXPECT_EQ(r.exposures, ct::kMaxHdrFlipExposures);
+  // The bracket is still covered to its stop: the change in the dim pixel is found.
+  EXPECT_GT(r.map[40], 0.05f);
+  EXPECT_LT(r.map[0], 0.01f);
+  // At the long exposures the bright pixel is 3e38 x 2^147, past float's range: it must
+  // tone-map to white, not to inf / inf, so that an image compared with itself is 0.
+  const ct::HdrFlipResult self = ct::hdrFlip(ref, ref, w, h);
+  EXPECT_EQ(*std::max_element(self.map.begin(), self.map.end()), 0.0f);
+  // Just under the bound, one exposure per stop as before.
+  std::vector<float> narrow(w * h * 3, 1.0f);
+  for (int c = 0; c < 3; ++c) narrow[c] = std::exp2(30.0f);
+  const ct::HdrFlipResult n = ct::hdrFlip(narrow, narrow, w, h);
+  EXPECT_EQ(n.exposures, static_cast<int>(std::ceil(n.stopExposure - n.startExposure)));
+  EXPECT_LT(n.exposures, ct::kMaxHdrFlipExposures);
+  EXPECT_GE(n.exposures, 29);
+}
+
 TEST(Flip, HdrErrorGrowsWithBrightnessChange) {
   const int w = 16, h = 16;
   std::vector<float> ref = constant(w, h, 2.0f, 1.0f, 0.5f);
