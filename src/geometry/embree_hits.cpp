@@ -154,18 +154,21 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
       // A chord leans against the curve, so a point on its tube next to a joint of two
       // pieces may have its foot on the neighbouring piece: look there when the foot on
       // this one is its end (at a kink it is the end of both).
-      u = projectOntoBezier(segmentBezier(group.drawn, piece), x, u);
+      std::array<glm::dvec4, 4> bz = segmentBezier(group.drawn, piece);
+      u = projectOntoBezier(bz, x, u);
       const bool joinedNext = u >= 1.0 && (group.chordFlags[group.chordFirst[piece + 1] - 1] & kNeighborRight);
       const bool joinedPrev = u <= 0.0 && (group.chordFlags[first] & kNeighborLeft);
       if (joinedNext || joinedPrev) {
         const std::uint32_t other = joinedNext ? piece + 1 : piece - 1;
-        const double v = projectOntoBezier(segmentBezier(group.drawn, other), x, joinedNext ? 0.0 : 1.0);
+        const std::array<glm::dvec4, 4> otherBz = segmentBezier(group.drawn, other);
+        const double v = projectOntoBezier(otherBz, x, joinedNext ? 0.0 : 1.0);
         if (v > 0.0 && v < 1.0) {
           piece = other;
           u = v;
+          bz = otherBz;
         }
       }
-      fillCurveHit(group.drawn, group.curveOf[piece], piece, u, x, dn, ngEmbree, hit, true);
+      fillCurveHit(group.drawn, group.curveOf[piece], piece, u, x, dn, ngEmbree, hit, &bz);
       return;
     }
     case GeomKind::AuxSpheres:
@@ -252,10 +255,11 @@ void EmbreeTraceableScene::fillLineHit(const LineRecord& rec, const Vec3& pa, co
 
 void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim,
                                         double uEmbree, const Vec3& x, const Vec3& d, const Vec3& ng,
-                                        SurfaceHit& hit, bool chord) const {
+                                        SurfaceHit& hit, const std::array<glm::dvec4, 4>* chordPiece) const {
   // One basis change for the projection and the evaluation (this runs once per curve hit).
-  // Chord hits come projected already (the CurveChords case of fillHit).
-  const std::array<glm::dvec4, 4> bz = segmentBezier(b, prim);
+  // Chord hits come projected already, with their piece (the CurveChords case of fillHit).
+  const bool chord = chordPiece != nullptr;
+  const std::array<glm::dvec4, 4> bz = chord ? *chordPiece : segmentBezier(b, prim);
   const double u = chord ? uEmbree : projectOntoBezier(bz, x, uEmbree);
   const SegmentPoint sp = evaluateBezierSegment(bz, u);
   const double speed1 = glm::length(sp.d1);

@@ -202,10 +202,12 @@ class EmbreeTraceableScene final : public TraceableScene {
 
   // Hits (embree_hits.cpp).
   void fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceHit& hit) const;
-  /// chord: Embree hit a chord of the piece (x and ng are on the chord tube, and u is already
-  /// the foot of x on the piece); else u is Embree's, the guess the projection starts from.
+  /// chordPiece: Embree hit a chord of this piece, in Bezier form (x and ng are on the chord
+  /// tube, and u is already the foot of x on the piece); else u is Embree's, the guess the
+  /// projection starts from.
   void fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim, double u, const Vec3& x,
-                    const Vec3& d, const Vec3& ng, SurfaceHit& hit, bool chord = false) const;
+                    const Vec3& d, const Vec3& ng, SurfaceHit& hit,
+                    const std::array<glm::dvec4, 4>* chordPiece = nullptr) const;
   /// An overlay line or cone from pa to pb (radii ra, rb; world space) hit at x, local u.
   static void fillAuxSphereHit(const AuxSphere& s, const Vec3& x, const Vec3& d, const Vec3& ng, SurfaceHit& hit);
   static void fillLineHit(const LineRecord& rec, const Vec3& pa, const Vec3& pb, double ra, double rb,
