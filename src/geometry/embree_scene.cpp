@@ -17,6 +17,7 @@
 #include <malloc.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <optional>
@@ -137,6 +138,9 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
   const auto start = std::chrono::steady_clock::now();
   std::string config = "verbose=0";
   if (options.threads > 0) config += ",threads=" + std::to_string(options.threads);
+  // Lets a render take another CPU's SIMD path (e.g. "isa=avx2" on an AVX-512 machine), which
+  // is how the regression suite checks its cross-ISA thresholds (README, "Regression suite").
+  if (const char* extra = std::getenv(kEmbreeConfigEnv); extra && *extra) config += std::string(",") + extra;
   m_device = DeviceRef(rtcNewDevice(config.c_str()));
   if (!m_device) {
     throw std::runtime_error(std::string("Embree error ") + embreeErrorName(rtcGetDeviceError(nullptr)) +

@@ -25,6 +25,10 @@ struct GeometryOptions {
   double chordsPerRay = 0.0;         ///< most extra chords per expected ray (split.expectedRays); 0: no limit
 };
 
+/// Environment variable whose value is appended to Embree's device configuration
+/// (e.g. "isa=avx2"); unset or empty: Embree's own choices.
+inline constexpr const char* kEmbreeConfigEnv = "CURVETRACE_EMBREE_CONFIG";
+
 /// The options a scene asks for (its `geometry` settings, film height), on `threads` threads.
 GeometryOptions geometryOptionsFor(const SceneDesc& desc, int threads);
 

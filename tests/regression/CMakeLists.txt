@@ -41,6 +41,20 @@ foreach(name IN LISTS ct_manifest_NAMES)
     FIXTURES_REQUIRED ct_regression_run LABELS regression TIMEOUT 120)
 endforeach()
 
+# Each case again, rendered with a narrower Embree ISA than its reference's (AVX2 against an
+# AVX-512 reference, else SSE4.2) and held to its diff_cross_isa thresholds: what another CPU
+# would meet, checked on this one. Not in sanitizer builds: the ISA paths are Embree's, which
+# the sanitizers do not instrument, and the main stage runs them.
+if(NOT CT_SANITIZE)
+  foreach(name IN LISTS ct_manifest_NAMES)
+    add_test(NAME regression.cross_isa.${name}
+      COMMAND ${CMAKE_COMMAND} ${ct_script_args} -DOUT_DIR=${CT_REGRESSION_OUT}/cross_isa -DNAME=${name}
+              -DOTHER_ISA=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake)
+    set_tests_properties(regression.cross_isa.${name} PROPERTIES
+      LABELS regression TIMEOUT 120 SKIP_REGULAR_EXPRESSION "regression [a-z_0-9]+: SKIPPED")
+  endforeach()
+endif()
+
 # Runs after every case (passed or failed): report.html + summary.json.
 add_test(NAME regression.report
   COMMAND ct_regression_report --out ${CT_REGRESSION_OUT} --cases ${CT_REGRESSION_OUT}/cases

@@ -12,15 +12,31 @@ set(ref "${REF_DIR}/${NAME}.exr")
 file(REMOVE "${out}" "${OUT_DIR}/${NAME}.json" "${OUT_DIR}/${NAME}.diff.png" "${OUT_DIR}/${NAME}.diff.txt"
      "${OUT_DIR}/${NAME}.status")
 
+if(NOT EXISTS "${ref}")
+  file(WRITE "${OUT_DIR}/${NAME}.status" "no reference image ${ref}")
+  message(FATAL_ERROR "regression ${NAME}: no reference ${ref}; run scripts/update-references")
+endif()
+
+# -DOTHER_ISA=ON: render with a narrower Embree ISA than the reference's, so that this
+# machine checks the case's cross-ISA thresholds as another CPU would meet them.
+if(OTHER_ISA)
+  execute_process(COMMAND "${REPORT_TOOL}" --attribute "${ref}" curvetrace:embree_isa
+                  OUTPUT_VARIABLE isa_ref OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "regression ${NAME}: cannot read the metadata of ${ref}")
+  endif()
+  if(isa_ref STREQUAL "AVX512")
+    set(ENV{CURVETRACE_EMBREE_CONFIG} "isa=avx2")
+  else()
+    set(ENV{CURVETRACE_EMBREE_CONFIG} "isa=sse4.2")
+  endif()
+endif()
+
 ct_regression_render_args("${m_JSON}" "${NAME}" "${SOURCE_DIR}" "${out}" ${threads} render_args)
 execute_process(COMMAND "${EXE}" ${render_args} RESULT_VARIABLE rc OUTPUT_VARIABLE so ERROR_VARIABLE se)
 if(NOT rc EQUAL 0)
   file(WRITE "${OUT_DIR}/${NAME}.status" "render failed (exit ${rc}): ${se}")
   message(FATAL_ERROR "regression ${NAME}: render failed (exit ${rc}):\n${so}${se}")
-endif()
-if(NOT EXISTS "${ref}")
-  file(WRITE "${OUT_DIR}/${NAME}.status" "no reference image ${ref}")
-  message(FATAL_ERROR "regression ${NAME}: no reference ${ref}; run scripts/update-references")
 endif()
 
 # The reference and the new image name the Embree ISA that rendered them.
@@ -31,6 +47,11 @@ foreach(which ref out)
     message(FATAL_ERROR "regression ${NAME}: cannot read the metadata of ${${which}}")
   endif()
 endforeach()
+if(OTHER_ISA AND isa_ref STREQUAL isa_out)
+  # The reference is of the narrowest ISA this check forces: nothing narrower to compare.
+  message(STATUS "regression ${NAME}: SKIPPED, the reference is of Embree ${isa_ref} already")
+  return()
+endif()
 if(isa_ref STREQUAL isa_out)
   set(key diff)
 else()
