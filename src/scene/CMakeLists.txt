@@ -8,6 +8,7 @@ add_library(ct_scene STATIC
   curve_file_parser.cpp
   curve_parser.cpp
   curve_sanity.cpp
+  file_text.cpp
   hair_file.cpp
   hair_import.cpp
   import_scene.cpp

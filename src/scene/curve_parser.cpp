@@ -394,6 +394,34 @@ OverlayDesc readOverlay(const Node& n, const Curve& curve, const MaterialResolve
   return o;
 }
 
+/// The keys a curve of each type may have, and those only other types have (named as such
+/// in errors), in the order of curveTypes(): the same for every curve, so built once.
+struct CurveKeys {
+  std::vector<std::string> allowed;
+  std::vector<std::string> foreign;
+  std::string what;  ///< "a `bezier` curve"
+};
+
+const std::vector<CurveKeys>& curveKeys() {
+  static const std::vector<CurveKeys> keys = [] {
+    std::vector<CurveKeys> all;
+    for (const CurveType& type : curveTypes()) {
+      CurveKeys k;
+      k.allowed = kCommonKeys;
+      k.allowed.insert(k.allowed.end(), type.keys.begin(), type.keys.end());
+      for (const CurveType& other : curveTypes())
+        for (const std::string& key : other.keys)
+          if (std::find(k.allowed.begin(), k.allowed.end(), key) == k.allowed.end() &&
+              std::find(k.foreign.begin(), k.foreign.end(), key) == k.foreign.end())
+            k.foreign.push_back(key);
+      k.what = "a `" + type.name + "` curve";
+      all.push_back(std::move(k));
+    }
+    return all;
+  }();
+  return keys;
+}
+
 }  // namespace
 
 std::vector<std::string> curveTypeNames() {
@@ -433,19 +461,14 @@ CurveDesc parseCurve(const Node& node, std::size_t index, const MaterialResolver
   node.requireObject();
   // The type decides which keys are allowed, so it is read first.
   const auto typeIt = node.json().find("type");
-  const std::vector<std::string> typeNames = curveTypeNames();
+  static const std::vector<std::string> typeNames = curveTypeNames();
   if (typeIt == node.json().end())
     node.fail("missing key `type` (one of " + quotedList(typeNames) + ")");
   const Node typeNode(node.document(), *typeIt, node.pointer() + "/type");
-  const CurveType& type = curveTypes()[typeNode.choice(typeNames, "curve type")];
-
-  std::vector<std::string> allowed = kCommonKeys;
-  allowed.insert(allowed.end(), type.keys.begin(), type.keys.end());
-  std::vector<std::string> foreign;
-  for (const CurveType& other : curveTypes())
-    for (const std::string& k : other.keys)
-      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) foreign.push_back(k);
-  const ObjectReader r(node, allowed, "a `" + type.name + "` curve", foreign);
+  const std::size_t typeIndex = typeNode.choice(typeNames, "curve type");
+  const CurveType& type = curveTypes()[typeIndex];
+  const CurveKeys& keys = curveKeys()[typeIndex];
+  const ObjectReader r(node, keys.allowed, keys.what, keys.foreign);
 
   CurveDesc desc;
   desc.loc = node.loc();

@@ -298,7 +298,16 @@ SourceLoc Document::locFromOffset(const std::string& pointer, std::uint32_t offs
   const std::size_t lineStart = m_lineStarts[lineIndex];
   const std::size_t end = std::min<std::size_t>(offset, m_text.size());
   const std::size_t bytes = end >= lineStart ? end - lineStart : 0;
-  loc.column = static_cast<int>(bytes - (continuationBefore(end) - continuationBefore(lineStart)) + 1);
+  std::size_t continuation = 0;
+  if (bytes <= kColumnBlock) {
+    // The usual case: a short way into its line. Counting there is cheaper than two
+    // checkpoint walks of up to kColumnBlock bytes each (a location is taken per curve).
+    for (std::size_t i = lineStart; i < end; ++i)
+      if ((static_cast<unsigned char>(m_text[i]) & 0xC0) == 0x80) ++continuation;
+  } else {
+    continuation = continuationBefore(end) - continuationBefore(lineStart);
+  }
+  loc.column = static_cast<int>(bytes - continuation + 1);
   return loc;
 }
 

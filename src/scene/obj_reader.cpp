@@ -1,10 +1,11 @@
 #include "scene/obj_reader.h"
 
+#include "scene/file_text.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -13,6 +14,8 @@ namespace ct {
 namespace {
 
 constexpr std::size_t kMaxVertices = 50'000'000;  ///< fails before absurd allocations
+/// Room for kMaxVertices vertex lines and their faces, and no more in memory at once.
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(4) << 30;
 
 std::string format(const std::string& file, int line, const std::string& message) {
   return line > 0 ? file + ":" + std::to_string(line) + ": " + message : file + ": " + message;
@@ -95,11 +98,17 @@ TriangleMesh parseObj(const std::string& text, const std::string& file) {
 }
 
 TriangleMesh readObj(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ObjError(path, 0, std::string("cannot open mesh file: ") + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parseObj(s.str(), path);
+  const FileText file = readFileText(path, kMaxFileBytes);
+  switch (file.status) {
+    case FileText::Status::Ok: break;
+    case FileText::Status::CannotOpen:
+      throw ObjError(path, 0, std::string("cannot open mesh file: ") + std::strerror(file.error));
+    case FileText::Status::TooLarge:
+      throw ObjError(path, 0, "mesh file is too large (more than " + std::to_string(kMaxFileBytes) + " bytes)");
+    case FileText::Status::ReadError:
+      throw ObjError(path, 0, std::string("cannot read mesh file: ") + std::strerror(file.error));
+  }
+  return parseObj(file.text, path);
 }
 
 }  // namespace ct

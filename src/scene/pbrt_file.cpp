@@ -6,6 +6,7 @@
 #include "scene/pbrt_file.h"
 
 #include "curves/construction_input.h"
+#include "scene/file_text.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -15,7 +16,6 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -485,14 +485,10 @@ void Parser::statement(Lexer& lex, const Token& word, int depth) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
       lex.fail(at, k + ": file \"" + name + "\" not found (looked for " + path + ")");
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (ec || size > kMaxPbrtFileBytes) lex.fail(at, k + ": file \"" + name + "\" is too large");
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream buf;
-    buf << in.rdbuf();
-    if (!in) lex.fail(at, k + ": cannot read \"" + path + "\"");
-    const std::string text = buf.str();
-    parse(text, path, depth + 1);
+    const FileText file = readFileText(path, kMaxPbrtFileBytes);
+    if (file.status == FileText::Status::TooLarge) lex.fail(at, k + ": file \"" + name + "\" is too large");
+    if (file.status != FileText::Status::Ok) lex.fail(at, k + ": cannot read \"" + path + "\"");
+    parse(file.text, path, depth + 1);
   } else if (k == "Attribute") {
     const std::string target = readString(lex, "attribute target");
     std::vector<Param> params = readParams(lex);
@@ -702,14 +698,10 @@ ImportedCurves readPbrtFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw PbrtError(path, 0, 0, "file not found or not a regular file");
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec || size > kMaxPbrtFileBytes) throw PbrtError(path, 0, 0, "file is too large or unreadable");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (!in) throw PbrtError(path, 0, 0, "cannot read the file");
-  const std::string text = buf.str();
-  ImportedCurves c = parsePbrt(text, path, true);
+  const FileText file = readFileText(path, kMaxPbrtFileBytes);
+  if (file.status == FileText::Status::TooLarge) throw PbrtError(path, 0, 0, "file is too large");
+  if (file.status != FileText::Status::Ok) throw PbrtError(path, 0, 0, "cannot read the file");
+  ImportedCurves c = parsePbrt(file.text, path, true);
   if (c.curves.empty()) throw PbrtError(path, 0, 0, "no Shape \"curve\" statements found");
   return c;
 }

@@ -7,6 +7,7 @@
 #include "curves/check.h"
 #include "scene/curve_file_parser.h"
 #include "scene/curve_parser.h"
+#include "scene/file_text.h"
 #include "scene/json_document.h"
 #include "scene/json_reader.h"
 #include "scene/motion_parser.h"
@@ -22,9 +23,7 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <unordered_map>
 
 namespace ct {
@@ -552,9 +551,8 @@ SceneDesc parseDocument(const json::Document& doc) {
 
 }  // namespace
 
-SceneDesc parseScene(const std::string& text, const std::string& path,
-                     const std::vector<SceneOverride>& overrides) {
-  json::Document doc(text, path);
+SceneDesc parseScene(std::string text, const std::string& path, const std::vector<SceneOverride>& overrides) {
+  json::Document doc(std::move(text), path);
   for (const SceneOverride& o : overrides) doc.applyOverride(o);
   return parseDocument(doc);
 }
@@ -569,11 +567,17 @@ SceneDesc loadScene(const std::string& path, const std::vector<SceneOverride>& o
   if (!ec && size > kMaxFileBytes)
     throw SceneError(where, "scene file is too large (" + std::to_string(size) +
                                 " bytes, at most " + std::to_string(kMaxFileBytes) + ")");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(where, std::string("cannot open scene file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScene(text.str(), path, overrides);
+  FileText file = readFileText(path, kMaxFileBytes);
+  switch (file.status) {
+    case FileText::Status::Ok: break;
+    case FileText::Status::CannotOpen:
+      throw SceneError(where, std::string("cannot open scene file: ") + std::strerror(file.error));
+    case FileText::Status::TooLarge:
+      throw SceneError(where, "scene file is too large (more than " + std::to_string(kMaxFileBytes) + " bytes)");
+    case FileText::Status::ReadError:
+      throw SceneError(where, std::string("cannot read scene file: ") + std::strerror(file.error));
+  }
+  return parseScene(std::move(file.text), path, overrides);
 }
 
 }  // namespace ct

@@ -44,7 +44,6 @@ SceneOverride parseSceneOverride(const std::string& argument);
 SceneDesc loadScene(const std::string& path, const std::vector<SceneOverride>& overrides = {});
 
 /// The same from text already in memory; `path` is used for messages and to resolve relative files.
-SceneDesc parseScene(const std::string& text, const std::string& path,
-                     const std::vector<SceneOverride>& overrides = {});
+SceneDesc parseScene(std::string text, const std::string& path, const std::vector<SceneOverride>& overrides = {});
 
 }  // namespace ct

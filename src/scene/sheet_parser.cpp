@@ -5,6 +5,7 @@
 
 #include "scene/sheet_parser.h"
 
+#include "scene/file_text.h"
 #include "scene/json_document.h"
 #include "scene/json_reader.h"
 
@@ -14,10 +15,8 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <set>
-#include <sstream>
 
 namespace ct {
 
@@ -112,11 +111,15 @@ std::string readSceneText(const std::string& path) {
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > kMaxFileBytes)
     throw SceneError(where, "file is too large (" + std::to_string(size) + " bytes)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(where, std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  FileText file = readFileText(path, kMaxFileBytes);
+  switch (file.status) {
+    case FileText::Status::Ok: break;
+    case FileText::Status::CannotOpen: throw SceneError(where, std::string("cannot open: ") + std::strerror(file.error));
+    case FileText::Status::TooLarge:
+      throw SceneError(where, "file is too large (more than " + std::to_string(kMaxFileBytes) + " bytes)");
+    case FileText::Status::ReadError: throw SceneError(where, std::string("cannot read: ") + std::strerror(file.error));
+  }
+  return std::move(file.text);
 }
 
 bool isSheetFile(const std::string& path) {

@@ -3,6 +3,7 @@ ct_add_gtest(scene_tests
   SOURCES
     curve_parser_test.cpp
     example_scenes_test.cpp
+    file_text_test.cpp
     hair_material_test.cpp
     json_document_test.cpp
     motion_parser_test.cpp
