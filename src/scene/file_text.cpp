@@ -3,13 +3,26 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
 namespace ct {
 
+std::string FileText::problem(std::string_view what) const {
+  const std::string noun = std::string(what);
+  switch (status) {
+    case Status::Ok: return {};
+    case Status::CannotOpen: return "cannot open " + noun + ": " + std::strerror(error);
+    case Status::TooLarge: return noun + " is too large (more than " + std::to_string(limit) + " bytes)";
+    case Status::ReadError: return "cannot read " + noun + ": " + std::strerror(error);
+  }
+  return "cannot read " + noun;
+}
+
 FileText readFileText(const std::string& path, std::uintmax_t maxBytes) {
   FileText r;
+  r.limit = maxBytes;
   struct Closer {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace ct {
 
@@ -10,13 +11,18 @@ struct FileText {
   enum class Status { Ok, CannotOpen, TooLarge, ReadError };
   Status status = Status::Ok;
   std::string text;
-  int error = 0;  ///< errno of a failed open or read
+  int error = 0;             ///< errno of a failed open or read
+  std::uintmax_t limit = 0;  ///< the maxBytes it was read with
+
+  /// What went wrong, for a message about "<what>" (e.g. "scene file": "cannot open scene
+  /// file: No such file or directory"); empty when the read succeeded.
+  std::string problem(std::string_view what) const;
 };
 
 /// The bytes of the file at `path`, at most maxBytes of them (TooLarge past that, also for a
 /// file that grows while it is read, or a pipe). The file is read in large blocks into a string
-/// sized from its length: through an ostringstream a 21 MB scene spent a quarter of a second in
-/// the buffer's regrowth (copies and page faults) before parsing began.
+/// sized from its length; through an ostringstream, and two more copies on the way to the
+/// parser, a 21 MB scene took 0.09 s longer to load.
 FileText readFileText(const std::string& path, std::uintmax_t maxBytes);
 
 }  // namespace ct

@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -99,15 +98,7 @@ TriangleMesh parseObj(const std::string& text, const std::string& file) {
 
 TriangleMesh readObj(const std::string& path) {
   const FileText file = readFileText(path, kMaxFileBytes);
-  switch (file.status) {
-    case FileText::Status::Ok: break;
-    case FileText::Status::CannotOpen:
-      throw ObjError(path, 0, std::string("cannot open mesh file: ") + std::strerror(file.error));
-    case FileText::Status::TooLarge:
-      throw ObjError(path, 0, "mesh file is too large (more than " + std::to_string(kMaxFileBytes) + " bytes)");
-    case FileText::Status::ReadError:
-      throw ObjError(path, 0, std::string("cannot read mesh file: ") + std::strerror(file.error));
-  }
+  if (file.status != FileText::Status::Ok) throw ObjError(path, 0, file.problem("mesh file"));
   return parseObj(file.text, path);
 }
 

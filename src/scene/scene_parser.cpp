@@ -19,8 +19,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <optional>
@@ -568,15 +566,7 @@ SceneDesc loadScene(const std::string& path, const std::vector<SceneOverride>& o
     throw SceneError(where, "scene file is too large (" + std::to_string(size) +
                                 " bytes, at most " + std::to_string(kMaxFileBytes) + ")");
   FileText file = readFileText(path, kMaxFileBytes);
-  switch (file.status) {
-    case FileText::Status::Ok: break;
-    case FileText::Status::CannotOpen:
-      throw SceneError(where, std::string("cannot open scene file: ") + std::strerror(file.error));
-    case FileText::Status::TooLarge:
-      throw SceneError(where, "scene file is too large (more than " + std::to_string(kMaxFileBytes) + " bytes)");
-    case FileText::Status::ReadError:
-      throw SceneError(where, std::string("cannot read scene file: ") + std::strerror(file.error));
-  }
+  if (file.status != FileText::Status::Ok) throw SceneError(where, file.problem("scene file"));
   return parseScene(std::move(file.text), path, overrides);
 }
 

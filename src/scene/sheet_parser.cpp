@@ -11,9 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -112,13 +110,7 @@ std::string readSceneText(const std::string& path) {
   if (!ec && size > kMaxFileBytes)
     throw SceneError(where, "file is too large (" + std::to_string(size) + " bytes)");
   FileText file = readFileText(path, kMaxFileBytes);
-  switch (file.status) {
-    case FileText::Status::Ok: break;
-    case FileText::Status::CannotOpen: throw SceneError(where, std::string("cannot open: ") + std::strerror(file.error));
-    case FileText::Status::TooLarge:
-      throw SceneError(where, "file is too large (more than " + std::to_string(kMaxFileBytes) + " bytes)");
-    case FileText::Status::ReadError: throw SceneError(where, std::string("cannot read: ") + std::strerror(file.error));
-  }
+  if (file.status != FileText::Status::Ok) throw SceneError(where, file.problem("the file"));
   return std::move(file.text);
 }
 

@@ -63,6 +63,7 @@ TEST(FileText, TheLimitHoldsForFilesAndEndlessStreams) {
   const FileText over = readFileText(p.string(), 999);
   EXPECT_EQ(over.status, FileText::Status::TooLarge);
   EXPECT_TRUE(over.text.empty());
+  EXPECT_EQ(over.problem("scene file"), "scene file is too large (more than 999 bytes)");
   fs::remove(p);
   // A character device has no size and no end: reading stops at the limit.
   const FileText endless = readFileText("/dev/zero", std::size_t(3) << 20);
@@ -73,8 +74,11 @@ TEST(FileText, OpenAndReadErrorsCarryErrno) {
   const FileText missing = readFileText("/nonexistent/ct_no_such_file.json", 1 << 20);
   EXPECT_EQ(missing.status, FileText::Status::CannotOpen);
   EXPECT_EQ(missing.error, ENOENT);
+  EXPECT_EQ(missing.problem("mesh file"), "cannot open mesh file: No such file or directory");
   // A directory opens but cannot be read.
   const FileText dir = readFileText(fs::temp_directory_path().string(), 1 << 20);
   EXPECT_EQ(dir.status, FileText::Status::ReadError);
   EXPECT_EQ(dir.error, EISDIR);
+  EXPECT_EQ(dir.problem("the file"), "cannot read the file: Is a directory");
+  EXPECT_EQ(readFileText("/proc/self/status", 1 << 20).problem("x"), "");
 }
