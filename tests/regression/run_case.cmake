@@ -17,14 +17,20 @@ if(NOT EXISTS "${ref}")
   message(FATAL_ERROR "regression ${NAME}: no reference ${ref}; run scripts/update-references")
 endif()
 
+# The reference and the new image name the Embree ISA that rendered them.
+function(ct_read_isa image var)
+  execute_process(COMMAND "${REPORT_TOOL}" --attribute "${image}" curvetrace:embree_isa
+                  OUTPUT_VARIABLE isa OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "regression ${NAME}: cannot read the metadata of ${image}")
+  endif()
+  set(${var} "${isa}" PARENT_SCOPE)
+endfunction()
+ct_read_isa("${ref}" isa_ref)
+
 # -DOTHER_ISA=ON: render with a narrower Embree ISA than the reference's, so that this
 # machine checks the case's cross-ISA thresholds as another CPU would meet them.
 if(OTHER_ISA)
-  execute_process(COMMAND "${REPORT_TOOL}" --attribute "${ref}" curvetrace:embree_isa
-                  OUTPUT_VARIABLE isa_ref OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "regression ${NAME}: cannot read the metadata of ${ref}")
-  endif()
   if(isa_ref MATCHES "^SSE")
     message(STATUS "regression ${NAME}: SKIPPED, the reference is of Embree ${isa_ref} already")
     return()
@@ -42,14 +48,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "regression ${NAME}: render failed (exit ${rc}):\n${so}${se}")
 endif()
 
-# The reference and the new image name the Embree ISA that rendered them.
-foreach(which ref out)
-  execute_process(COMMAND "${REPORT_TOOL}" --attribute "${${which}}" curvetrace:embree_isa
-                  OUTPUT_VARIABLE isa_${which} OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "regression ${NAME}: cannot read the metadata of ${${which}}")
-  endif()
-endforeach()
+ct_read_isa("${out}" isa_out)
 if(OTHER_ISA AND isa_ref STREQUAL isa_out)
   message(FATAL_ERROR "regression ${NAME}: CURVETRACE_EMBREE_CONFIG=$ENV{CURVETRACE_EMBREE_CONFIG} left the "
                       "render on Embree ${isa_out}, the reference's ISA")
