@@ -308,14 +308,6 @@ const std::vector<CurveType>& curveTypes() {
   return types;
 }
 
-bool exists(const Json& root, const std::string& pointer) {
-  try {
-    return root.contains(Json::json_pointer(pointer));
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 /// The JSON pointer of the curve-library argument `input` ("params/3", "knots", ...).
 std::string mapInput(const CurveType& type, const Node& node, const std::string& input) {
   if (input.empty()) return node.pointer();
@@ -335,8 +327,7 @@ std::string mapInput(const CurveType& type, const Node& node, const std::string&
   // Parameters computed from a `parameterization` belong to the points they came from.
   if (head == "params" && !node.json().contains("params")) head = "points";
   std::string pointer = node.pointer() + "/" + head + rest;
-  const Json& root = node.document().root();
-  while (pointer.size() > node.pointer().size() && !exists(root, pointer))
+  while (pointer.size() > node.pointer().size() && !node.document().contains(pointer))
     pointer.erase(pointer.rfind('/'));
   return pointer;
 }

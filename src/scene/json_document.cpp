@@ -1,5 +1,7 @@
 #include "scene/json_document.h"
 
+#include "curves/check.h"
+
 #include <algorithm>
 #include <cstring>
 #include <iterator>
@@ -82,13 +84,17 @@ std::string plainMessage(const std::string& what) {
 }  // namespace
 
 /// Builds the DOM from SAX events and records the byte offset of every value and key.
+/// Inside a deferred element (Deferral) it builds nothing: it only checks what the parse of
+/// a whole file checks (duplicate keys, nesting, the number of values) and, when the element
+/// closes, records where its text lies.
 class LocatingSax {
  public:
   using NumberInteger = Json::number_integer_t;
   using NumberUnsigned = Json::number_unsigned_t;
   using NumberFloat = Json::number_float_t;
 
-  LocatingSax(Document& doc, const char* const* cursor) : m_doc(doc), m_cursor(cursor) {}
+  LocatingSax(Document& doc, const char* const* cursor, Deferral deferral)
+      : m_doc(doc), m_text(doc.text()), m_cursor(cursor), m_deferral(deferral) {}
 
   bool null() { return add(nullptr, literalStart(4)); }
   bool boolean(bool v) { return add(v, literalStart(v ? 4 : 5)); }
@@ -104,27 +110,34 @@ class LocatingSax {
   bool end_array() { return close(); }
 
   bool key(std::string& k) {
-    Frame& top = m_stack.back();
-    top.keyOffset = static_cast<std::uint32_t>(stringStart());
-    if (top.container->contains(k)) {
-      const std::string pointer = currentPointer() + "/" + escapeToken(k);
-      throw SceneError(m_doc.locFromOffset(pointer, top.keyOffset), "duplicate key `" + k + "`");
+    const auto offset = static_cast<std::uint32_t>(stringStart());
+    if (m_skipDepth > 0) {
+      SkipFrame& top = m_skip[m_skipDepth - 1];
+      if (std::find(top.keys.begin(), top.keys.end(), k) != top.keys.end()) duplicateKey(k, offset);
+      top.keys.push_back(k);
+      top.key = std::move(k);
+      return true;
     }
+    Frame& top = m_stack.back();
+    top.keyOffset = offset;
+    if (top.container->contains(k)) duplicateKey(k, offset);
     top.key = std::move(k);
     return true;
   }
 
   bool parse_error(std::size_t position, const std::string&,
                    const nlohmann::detail::exception& ex) {
-    // position counts the characters read, including the offending one.
-    std::size_t offset = position > 0 ? position - 1 : 0;
+    // position counts the characters read from the parse's start, including the offending one.
+    std::size_t offset = m_parseBegin + (position > 0 ? position - 1 : 0);
     if (ex.id == 406) offset = numberStart();  // number overflow: point at the number
-    offset = std::min(offset, m_doc.m_text.size());
+    offset = std::min(offset, m_text.size());
     const SourceLoc loc = m_doc.locFromOffset("", static_cast<std::uint32_t>(offset));
     std::string message = plainMessage(ex.what());
     if (ex.id == 406) message += " (numbers must be finite doubles)";
     throw SceneError(loc, message);
   }
+
+  void setParseBegin(std::size_t begin) { m_parseBegin = begin; }
 
  private:
   /// An open container: its value, where its own location node is (Document::kRootLoc
@@ -135,16 +148,30 @@ class LocatingSax {
     std::size_t childBegin;
     std::string key;
     std::uint32_t keyOffset = Document::LocNode::kUnknown;
+    bool defers = false;  ///< its object and array elements are deferred
   };
 
-  std::size_t readPos() const { return static_cast<std::size_t>(*m_cursor - m_doc.m_text.data()); }
+  /// An open container inside a deferred element: enough to check keys and name pointers.
+  struct SkipFrame {
+    bool object = false;
+    std::size_t count = 0;  ///< elements so far (arrays)
+    std::string key;        ///< the current member (objects)
+    std::vector<std::string> keys;
+  };
+
+  [[noreturn]] void duplicateKey(const std::string& k, std::uint32_t offset) const {
+    const std::string pointer = currentPointer() + "/" + escapeToken(k);
+    throw SceneError(m_doc.locFromOffset(pointer, offset), "duplicate key `" + k + "`");
+  }
+
+  std::size_t readPos() const { return static_cast<std::size_t>(*m_cursor - m_text.data()); }
 
   std::size_t literalStart(std::size_t length) const { return readPos() - length; }
 
   std::size_t stringStart() const {
     // The lexer stopped right after the closing quote; walk back to the
     // opening one (the first quote not escaped by an odd run of backslashes).
-    const std::string& t = m_doc.m_text;
+    const std::string_view t = m_text;
     std::size_t i = readPos() >= 2 ? readPos() - 2 : 0;
     while (i > 0) {
       if (t[i] == '"') {
@@ -159,7 +186,7 @@ class LocatingSax {
 
   std::size_t numberStart() const {
     // A number is recognised one character late (the lexer reads one past it).
-    const std::string& t = m_doc.m_text;
+    const std::string_view t = m_text;
     std::size_t p = std::min(readPos(), t.size());
     if (p > 0 && !isNumberChar(t[p - 1])) --p;
     while (p > 0 && isNumberChar(t[p - 1])) --p;
@@ -168,23 +195,34 @@ class LocatingSax {
 
   /// The JSON pointer of the innermost open container (only needed for messages).
   std::string currentPointer() const {
-    std::string p;
-    for (std::size_t i = 1; i < m_stack.size(); ++i) {
-      const Frame& parent = m_stack[i - 1];
+    std::string p = m_doc.m_rootPointer;
+    // Each open container names the next one; the last main frame names the first skip frame.
+    const std::size_t depth = m_stack.size() + m_skipDepth;
+    for (std::size_t i = 1; i < depth; ++i) {
       p += '/';
-      p += parent.container->is_object() ? escapeToken(parent.key)
-                                         : std::to_string(parent.container->size() - 1);
+      if (i - 1 < m_stack.size()) {
+        const Frame& parent = m_stack[i - 1];
+        p += parent.container->is_object() ? escapeToken(parent.key)
+                                           : std::to_string(parent.container->size() - 1);
+      } else {
+        const SkipFrame& parent = m_skip[i - 1 - m_stack.size()];
+        p += parent.object ? escapeToken(parent.key) : std::to_string(parent.count - 1);
+      }
     }
     return p;
+  }
+
+  void countValue(std::size_t start) {
+    if (++m_values > kMaxValues)
+      throw SceneError(m_doc.locFromOffset(currentPointer(), static_cast<std::uint32_t>(start)),
+                       "the file holds more than " + std::to_string(kMaxValues) +
+                           " JSON values, the most a scene may have");
   }
 
   /// Inserts value into the innermost container (or as the root); returns its slot and
   /// where its location node is (Document::kRootLoc or an index into m_scratch).
   std::pair<Json*, std::uint32_t> insert(Json value, std::size_t start) {
-    if (++m_values > kMaxValues)
-      throw SceneError(m_doc.locFromOffset(currentPointer(), static_cast<std::uint32_t>(start)),
-                       "the file holds more than " + std::to_string(kMaxValues) +
-                           " JSON values, the most a scene may have");
+    countValue(start);
     Document::LocNode loc;
     loc.value = static_cast<std::uint32_t>(start);
     if (m_stack.empty()) {
@@ -223,27 +261,74 @@ class LocatingSax {
   }
 
   bool add(Json value, std::size_t start) {
+    if (m_skipDepth > 0) {
+      countValue(start);
+      ++m_skip[m_skipDepth - 1].count;
+      return true;
+    }
+    if (!m_stack.empty() && m_stack.back().defers) m_doc.m_deferredSpans.emplace_back();  // a scalar element is kept
     insert(std::move(value), start);
     return true;
   }
 
+  /// Opens a container inside a deferred element (m_skip is reused, keeping its capacity).
+  void openSkipped(bool object) {
+    if (m_skipDepth == m_skip.size()) m_skip.emplace_back();
+    SkipFrame& f = m_skip[m_skipDepth++];
+    f.object = object;
+    f.count = 0;
+    f.key.clear();
+    f.keys.clear();
+  }
+
+  /// The root array, or the root object's "curves" (Deferral::Curves).
+  bool defersElements(const Json& opened) const {
+    if (m_deferral != Deferral::Curves || !opened.is_array()) return false;
+    return m_stack.empty() || (m_stack.size() == 1 && m_stack[0].container->is_object() && m_stack[0].key == "curves");
+  }
+
   bool open(Json empty) {
-    if (m_stack.size() >= kMaxNesting)
+    const std::size_t start = readPos() - 1;
+    if (m_stack.size() + m_skipDepth >= kMaxNesting)
       throw SceneError(  // no pointer: it would be hundreds of levels long
-          m_doc.locFromOffset("", static_cast<std::uint32_t>(readPos() - 1)),
+          m_doc.locFromOffset("", static_cast<std::uint32_t>(start)),
           "arrays and objects nested more than " + std::to_string(kMaxNesting) + " levels deep");
-    auto [slot, self] = insert(std::move(empty), readPos() - 1);
+    const bool object = empty.is_object();
+    if (m_skipDepth > 0) {
+      countValue(start);
+      ++m_skip[m_skipDepth - 1].count;
+      openSkipped(object);
+      return true;
+    }
+    if (!m_stack.empty() && m_stack.back().defers) {
+      // A deferred element: a null in its place, and its location as that of the value.
+      m_doc.m_deferredSpans.push_back(Document::Span{static_cast<std::uint32_t>(start), Document::LocNode::kUnknown});
+      insert(nullptr, start);
+      openSkipped(object);
+      return true;
+    }
+    const bool defers = defersElements(empty);
+    auto [slot, self] = insert(std::move(empty), start);
     // Most containers of a scene are points and small objects: room for a few members
     // saves reallocations (10^6 points: a tenth of the parse); a curve has five or six keys.
     constexpr std::size_t kSmallArray = 4, kSmallObject = 6;
-    if (slot->is_array()) slot->get_ptr<Json::array_t*>()->reserve(kSmallArray);
+    if (slot->is_array() && !defers) slot->get_ptr<Json::array_t*>()->reserve(kSmallArray);
     if (slot->is_object()) slot->get_ptr<Json::object_t*>()->reserve(kSmallObject);
-    m_stack.push_back(Frame{slot, self, m_scratch.size(), {}, Document::LocNode::kUnknown});
+    if (defers) {
+      m_doc.m_deferredPointer = currentPointer();
+      if (!m_stack.empty()) m_doc.m_deferredPointer += "/curves";
+      m_doc.m_deferredSpans.clear();
+    }
+    m_stack.push_back(Frame{slot, self, m_scratch.size(), {}, Document::LocNode::kUnknown, defers});
     return true;
   }
 
   /// The children's nodes move from the scratch stack into the document's pool, side by side.
   bool close() {
+    if (m_skipDepth > 0) {
+      if (--m_skipDepth == 0) m_doc.m_deferredSpans.back().end = static_cast<std::uint32_t>(readPos());
+      return true;
+    }
     const Frame& f = m_stack.back();
     std::vector<Document::LocNode>& pool = m_doc.m_locPool;
     Document::LocNode& self = f.self == Document::kRootLoc ? m_doc.m_rootLoc : m_scratch[f.self];
@@ -256,14 +341,32 @@ class LocatingSax {
   }
 
   Document& m_doc;
+  std::string_view m_text;  ///< the whole file's text (offsets are into it)
   const char* const* m_cursor;
+  Deferral m_deferral;
+  std::size_t m_parseBegin = 0;
   std::vector<Frame> m_stack;
   /// Location nodes of the open containers' children, innermost last.
   std::vector<Document::LocNode> m_scratch;
+  std::vector<SkipFrame> m_skip;  ///< open containers inside a deferred element, m_skipDepth of them
+  std::size_t m_skipDepth = 0;
   std::size_t m_values = 0;
 };
 
-Document::Document(std::string text, std::string file)
+Deferral deferralFor(const std::vector<SceneOverride>& overrides) {
+  for (const SceneOverride& o : overrides) {
+    // The root itself, the curves member, or an element of a root array.
+    const std::string_view p = o.pointer;
+    if (p.empty() || p == "/curves" || p.rfind("/curves/", 0) == 0) return Deferral::None;
+    const std::size_t slash = p.find('/', 1);
+    const std::string_view first = p.substr(1, slash == std::string_view::npos ? std::string_view::npos : slash - 1);
+    if (first == "-" || (!first.empty() && first.find_first_not_of("0123456789") == std::string_view::npos))
+      return Deferral::None;
+  }
+  return Deferral::Curves;
+}
+
+Document::Document(std::string text, std::string file, Deferral deferral)
     : m_file(std::move(file)), m_text(std::move(text)) {
   if (m_text.size() >= std::numeric_limits<std::uint32_t>::max())
     throw SceneError(SourceLoc{m_file, "", 0, 0}, "file too large for a scene description");
@@ -274,38 +377,53 @@ Document::Document(std::string text, std::string file)
     if (m_text[i] == '\n') m_lineStarts.push_back(i + 1);
     if ((static_cast<unsigned char>(m_text[i]) & 0xC0) == 0x80) ++continuation;
   }
+  parse(0, m_text.size(), deferral);
+}
 
-  const char* cursor = m_text.data();
-  const char* begin = m_text.data();
-  const char* end = begin + m_text.size();
+Document::Document(const Document& source, const std::string& arrayPointer, std::size_t index)
+    : m_file(source.m_file),
+      m_source(&source.source()),
+      m_rootPointer(arrayPointer + "/" + std::to_string(index)) {
+  CT_CHECK(source.isDeferred(arrayPointer, index));
+  const Span span = source.m_deferredSpans[index];
+  parse(span.begin, span.end, Deferral::None);
+}
+
+void Document::parse(std::size_t begin, std::size_t end, Deferral deferral) {
+  const std::string_view t = text();
+  const char* cursor = t.data() + begin;
   // Room for as many location nodes as the text could hold values (one per two bytes,
   // at most kMaxValues): reserved, not touched, so the pool never moves while it fills.
-  m_locPool.reserve(std::min(m_text.size() / 2 + 1, kMaxValues));
-  LocatingSax sax(*this, &cursor);
-  nlohmann::ordered_json::sax_parse(CountingIterator(begin, &cursor),
-                                    CountingIterator(end, &cursor), &sax,
+  m_locPool.reserve(std::min((end - begin) / 2 + 1, kMaxValues));
+  LocatingSax sax(*this, &cursor, deferral);
+  sax.setParseBegin(begin);
+  nlohmann::ordered_json::sax_parse(CountingIterator(t.data() + begin, &cursor),
+                                    CountingIterator(t.data() + end, &cursor), &sax,
                                     nlohmann::json::input_format_t::json, true, true);
 }
 
 SourceLoc Document::locFromOffset(const std::string& pointer, std::uint32_t offset) const {
   SourceLoc loc{m_file, pointer, 0, 0};
   if (offset == LocNode::kUnknown) return loc;
-  auto it = std::upper_bound(m_lineStarts.begin(), m_lineStarts.end(), std::size_t{offset});
-  const std::size_t lineIndex = static_cast<std::size_t>(it - m_lineStarts.begin()) - 1;
+  const Document& src = source();  // an element's offsets are into its source's text
+  const std::vector<std::size_t>& lineStarts = src.m_lineStarts;
+  const std::string_view t = src.m_text;
+  auto it = std::upper_bound(lineStarts.begin(), lineStarts.end(), std::size_t{offset});
+  const std::size_t lineIndex = static_cast<std::size_t>(it - lineStarts.begin()) - 1;
   loc.line = static_cast<int>(lineIndex + 1);
   // Columns count characters, not bytes: subtract the UTF-8 continuation bytes
   // between the line start and the offset.
-  const std::size_t lineStart = m_lineStarts[lineIndex];
-  const std::size_t end = std::min<std::size_t>(offset, m_text.size());
+  const std::size_t lineStart = lineStarts[lineIndex];
+  const std::size_t end = std::min<std::size_t>(offset, t.size());
   const std::size_t bytes = end >= lineStart ? end - lineStart : 0;
   std::size_t continuation = 0;
   if (bytes <= kColumnBlock) {
     // The usual case: a short way into its line. Counting there is cheaper than two
     // checkpoint walks of up to kColumnBlock bytes each (a location is taken per curve).
     for (std::size_t i = lineStart; i < end; ++i)
-      if ((static_cast<unsigned char>(m_text[i]) & 0xC0) == 0x80) ++continuation;
+      if ((static_cast<unsigned char>(t[i]) & 0xC0) == 0x80) ++continuation;
   } else {
-    continuation = continuationBefore(end) - continuationBefore(lineStart);
+    continuation = src.continuationBefore(end) - src.continuationBefore(lineStart);
   }
   loc.column = static_cast<int>(bytes - continuation + 1);
   return loc;
@@ -314,6 +432,7 @@ SourceLoc Document::locFromOffset(const std::string& pointer, std::uint32_t offs
 std::size_t Document::continuationBefore(std::size_t offset) const {
   // A checkpoint every kColumnBlock bytes keeps this O(kColumnBlock), so a scene
   // written on one very long line does not make every location lookup scan the line.
+  // (Called on the source document, which holds the text and the checkpoints.)
   if (m_continuationBefore.empty()) return 0;
   const std::size_t block = std::min(offset / kColumnBlock, m_continuationBefore.size() - 1);
   std::size_t count = m_continuationBefore[block];
@@ -350,8 +469,11 @@ std::size_t memberIndex(const Json& object, const std::string& key) {
 const Document::LocNode* Document::findLoc(const std::string& pointer) const {
   const Json* j = &m_root;
   const LocNode* n = &m_rootLoc;
-  if (pointer.empty()) return n;
-  for (const std::string& tok : splitPointer(pointer)) {
+  // An element's root is at m_rootPointer: the rest of the pointer is inside it.
+  if (pointer.compare(0, m_rootPointer.size(), m_rootPointer) != 0) return nullptr;
+  if (pointer.size() == m_rootPointer.size()) return n;
+  if (pointer[m_rootPointer.size()] != '/') return nullptr;
+  for (const std::string& tok : splitPointer(pointer.substr(m_rootPointer.size()))) {
     std::size_t index = SIZE_MAX;
     if (j->is_object()) {
       index = memberIndex(*j, tok);
@@ -380,6 +502,16 @@ std::uint32_t Document::growChildren(std::uint32_t at, std::uint32_t count) {
   locAt(at).first = first;
   locAt(at).count = count;
   return first;
+}
+
+bool Document::contains(const std::string& pointer) const {
+  const std::size_t n = m_rootPointer.size();
+  if (pointer.compare(0, n, m_rootPointer) != 0 || (pointer.size() > n && pointer[n] != '/')) return false;
+  try {
+    return m_root.contains(Json::json_pointer(pointer.substr(m_rootPointer.size())));
+  } catch (const std::exception&) {  // not a well-formed pointer
+    return false;
+  }
 }
 
 SourceLoc Document::valueLoc(const std::string& pointer) const {
@@ -445,6 +577,9 @@ const char* typeName(const Json& j) {
 
 void Document::applyOverride(const SceneOverride& o) {
   const SourceLoc where{m_file, o.pointer, 0, 0};
+  // The DOM holds no deferred element to edit: such documents are made for overrides
+  // that do not reach them (deferralFor).
+  CT_CHECK(m_deferredSpans.empty() || deferralFor({o}) == Deferral::Curves);
   if (!o.pointer.empty() && o.pointer[0] != '/')
     throw SceneError(where, "--set: a JSON pointer starts with `/`, got `" + o.pointer + "`");
   Json value = Json::parse(o.value, nullptr, false, true);

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <unordered_set>
 #include <vector>
 
@@ -21,15 +22,47 @@ using Json = nlohmann::ordered_json;
 /// Escapes one JSON pointer reference token ("~" -> "~0", "/" -> "~1").
 std::string escapeToken(std::string_view token);
 
+/// Which arrays a Document leaves unparsed element by element. A scene of 10^6 strands holds
+/// 3 * 10^7 values: as one DOM with locations they took 2.3 GB and 10 s to build. With the
+/// curves deferred, the parse checks their syntax (every error it reported before, at the
+/// same place) and keeps only where each element's text lies; each element is parsed on its
+/// own when it is read (Document's element constructor), in parallel, and freed after.
+enum class Deferral {
+  None,
+  /// The elements of the root object's "curves" array, or of a root array (a bare list of
+  /// curves), when they are objects or arrays.
+  Curves,
+};
+
+/// Deferral::Curves, unless an override may reach into the curves: overrides edit the DOM,
+/// which holds no deferred element.
+Deferral deferralFor(const std::vector<SceneOverride>& overrides);
+
 class Document {
  public:
   /// Parses `text` (// and /* */ comments allowed), recording the location of every
   /// value and key. Throws SceneError with line and column on syntax errors,
   /// number overflow and duplicate keys.
-  Document(std::string text, std::string file);
+  Document(std::string text, std::string file, Deferral deferral = Deferral::None);
+
+  /// Element `index` of the array at `arrayPointer` of `source`, deferred there, parsed on
+  /// its own: its values, and their locations in source's file, are those a parse of the
+  /// whole file gives, and its pointers are the whole file's (root() is at
+  /// arrayPointer/index). `source` must outlive it.
+  Document(const Document& source, const std::string& arrayPointer, std::size_t index);
+
+  /// True when element i of the array at arrayPointer was deferred: root() holds null in
+  /// its place, and the element constructor parses it.
+  bool isDeferred(const std::string& arrayPointer, std::size_t i) const {
+    return !m_deferredSpans.empty() && arrayPointer == m_deferredPointer && i < m_deferredSpans.size() &&
+           m_deferredSpans[i].begin != LocNode::kUnknown;
+  }
 
   const std::string& file() const { return m_file; }
   const Json& root() const { return m_root; }
+
+  /// Whether `pointer` (a pointer of the whole file) names a value of this document.
+  bool contains(const std::string& pointer) const;
 
   /// Where the value at `pointer` starts; line 0 when unknown (e.g. set by --set).
   SourceLoc valueLoc(const std::string& pointer) const;
@@ -70,8 +103,24 @@ class Document {
   LocNode& locAt(std::uint32_t at) { return at == kRootLoc ? m_rootLoc : m_locPool[at]; }
   static constexpr std::uint32_t kRootLoc = LocNode::kUnknown;
 
+  /// Parses text()[begin, end) into m_root and m_locPool.
+  void parse(std::size_t begin, std::size_t end, Deferral deferral);
+  /// The document that holds the text and its line tables: this one, or an element's source.
+  const Document& source() const { return m_source ? *m_source : *this; }
+  std::string_view text() const { return source().m_text; }
+
+  /// Where a deferred element's text lies (byte offsets; begin kUnknown: not deferred).
+  struct Span {
+    std::uint32_t begin = LocNode::kUnknown;
+    std::uint32_t end = LocNode::kUnknown;
+  };
+
   std::string m_file;
   std::string m_text;
+  const Document* m_source = nullptr;  ///< an element's source document (null: this one)
+  std::string m_rootPointer;  ///< the pointer of m_root in the file (empty but for an element)
+  std::string m_deferredPointer;  ///< the array whose elements were deferred
+  std::vector<Span> m_deferredSpans;  ///< one per element of that array
   /// UTF-8 continuation bytes before offset (for character columns).
   std::size_t continuationBefore(std::size_t offset) const;
 

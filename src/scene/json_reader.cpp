@@ -48,8 +48,14 @@ std::size_t Node::size() const {
 }
 
 Node Node::at(std::size_t i) const {
-  CT_CHECK(m_value->is_array() && i < m_value->size());
+  CT_CHECK(m_value->is_array() && i < m_value->size() && !m_doc->isDeferred(m_pointer, i));
   return Node(*m_doc, (*m_value)[i], m_pointer + "/" + std::to_string(i));
+}
+
+Node element(const Node& array, std::size_t i, std::optional<Document>& holder) {
+  if (!array.document().isDeferred(array.pointer(), i)) return array.at(i);
+  holder.emplace(array.document(), array.pointer(), i);
+  return Node(*holder, holder->root(), array.pointer() + "/" + std::to_string(i));
 }
 
 const Node& Node::requireArray(std::size_t minCount, std::size_t maxCount) const {

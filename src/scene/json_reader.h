@@ -35,7 +35,8 @@ class Node {
   bool isNumber() const { return m_value->is_number(); }
   bool isBool() const { return m_value->is_boolean(); }
 
-  /// Array elements (requires an array).
+  /// Array elements (requires an array). at() refuses an element the document deferred:
+  /// element() reads those.
   std::size_t size() const;
   Node at(std::size_t i) const;
   /// Requires an array of between minCount and maxCount elements.
@@ -75,6 +76,10 @@ class Node {
   const Json* m_value;
   std::string m_pointer;
 };
+
+/// Element i of `array`, also when its document deferred it (Deferral): then it is parsed
+/// now into `holder`, which must outlive the node returned.
+Node element(const Node& array, std::size_t i, std::optional<Document>& holder);
 
 /// An object whose keys are checked up front: keys outside `allowed` are
 /// errors with a suggestion; keys listed in `foreign` (valid for another type

@@ -451,45 +451,64 @@ void parseCurves(const Node& n, const Context& ctx, SceneDesc& scene) {
   // Plain entries only read the document, so they are parsed in parallel (10^5 curves
   // on 2 cores: 0.6 s of 1.2 s); names, file entries (which add materials) and
   // errors are then taken in file order, so the result and the first error reported are
-  // those of a sequential parse.
+  // those of a sequential parse. A deferred entry (json::Deferral) is parsed here, on
+  // its own, and freed once its CurveDesc is made.
   const std::size_t count = n.size();
-  std::vector<std::optional<CurveDesc>> parsed(count);
+  // Parsed in place: without file entries this becomes scene.curves as it is (at 10^6
+  // curves a second array of them was 0.3 GB more at the peak).
+  std::vector<CurveDesc> parsed(count);
+  std::vector<char> fileEntry(count, 0);
   std::vector<std::exception_ptr> errors(count);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 64), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       try {
-        const Node entry = n.at(i);
-        if (!json::isCurveFileEntry(entry)) parsed[i] = json::parseCurve(entry, i, materials);
+        std::optional<json::Document> own;
+        const Node entry = json::element(n, i, own);
+        if (json::isCurveFileEntry(entry))
+          fileEntry[i] = 1;
+        else
+          parsed[i] = json::parseCurve(entry, i, materials);
       } catch (...) {
         errors[i] = std::current_exception();
       }
     }
   });
+  const bool anyFileEntry = std::find(fileEntry.begin(), fileEntry.end(), 1) != fileEntry.end();
   std::unordered_map<std::string, std::size_t> names;
-  scene.curves.reserve(count);
+  names.reserve(count);
+  std::vector<CurveDesc> curves;
+  if (anyFileEntry) curves.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
     if (errors[i]) std::rethrow_exception(errors[i]);
-    if (!parsed[i]) {  // {"file": ...}: one curve per strand of the file
+    if (fileEntry[i]) {  // {"file": ...}: one curve per strand of the file
+      std::optional<json::Document> own;
+      const Node entry = json::element(n, i, own);
       const auto resolve = [&ctx](const std::string& f) { return ctx.resolve(f); };
-      for (CurveDesc& c : json::parseCurveFile(n.at(i), i, materials, resolve, scene.materials,
-                                               kMaxCurves - scene.curves.size())) {
-        if (!names.emplace(c.name, i).second)
-          n.at(i).fail("duplicate curve name `" + c.name + "`");
-        scene.curves.push_back(std::move(c));
+      for (CurveDesc& c : json::parseCurveFile(entry, i, materials, resolve, scene.materials,
+                                               kMaxCurves - scene.curves.size() - curves.size())) {
+        if (!names.emplace(c.name, i).second) entry.fail("duplicate curve name `" + c.name + "`");
+        curves.push_back(std::move(c));
       }
       continue;
     }
-    CurveDesc& c = *parsed[i];
+    CurveDesc& c = parsed[i];
     auto [it, inserted] = names.emplace(c.name, i);
     if (!inserted) {
-      const Node at = n.at(i).json().contains("name")
-                          ? Node(n.document(), n.at(i).json()["name"], n.at(i).pointer() + "/name")
-                          : n.at(i);
+      std::optional<json::Document> own;
+      const Node entry = json::element(n, i, own);
+      const Node at = entry.json().contains("name")
+                          ? Node(entry.document(), entry.json()["name"], entry.pointer() + "/name")
+                          : entry;
       at.fail("duplicate curve name `" + c.name + "` (also used by " + n.pointer() + "/" +
               std::to_string(it->second) + ")");
     }
-    scene.curves.push_back(std::move(c));
-    parsed[i].reset();
+    if (anyFileEntry) curves.push_back(std::move(c));
+  }
+  if (!anyFileEntry) curves = std::move(parsed);
+  if (scene.curves.empty()) {
+    scene.curves = std::move(curves);
+  } else {
+    for (CurveDesc& c : curves) scene.curves.push_back(std::move(c));
   }
 }
 
@@ -550,7 +569,7 @@ SceneDesc parseDocument(const json::Document& doc) {
 }  // namespace
 
 SceneDesc parseScene(std::string text, const std::string& path, const std::vector<SceneOverride>& overrides) {
-  json::Document doc(std::move(text), path);
+  json::Document doc(std::move(text), path, json::deferralFor(overrides));
   for (const SceneOverride& o : overrides) doc.applyOverride(o);
   return parseDocument(doc);
 }

@@ -161,3 +161,138 @@ TEST(JsonDocument, OverridesAddLocationNodesWithoutDisturbingTheOthers) {
   EXPECT_TRUE(doc.fromOverride("/b/d/e"));
   EXPECT_FALSE(doc.fromOverride("/b/c"));
 }
+
+namespace {
+
+using ct::json::Deferral;
+using ct::json::Document;
+using ct::json::Json;
+
+/// Every pointer of `value` (at `pointer`), depth first.
+void collectPointers(const Json& value, const std::string& pointer, std::vector<std::string>& out) {
+  out.push_back(pointer);
+  if (value.is_object()) {
+    for (const auto& [k, v] : value.items()) collectPointers(v, pointer + "/" + ct::json::escapeToken(k), out);
+  } else if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) collectPointers(value[i], pointer + "/" + std::to_string(i), out);
+  }
+}
+
+/// The SceneError a Document of text throws (a test failure if none).
+ct::SceneError documentError(const std::string& text, Deferral deferral) {
+  try {
+    const Document doc(text, "doc.json", deferral);
+  } catch (const ct::SceneError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected a SceneError for:\n" << text;
+  return ct::SceneError(ct::SourceLoc{}, "no error");
+}
+
+}  // namespace
+
+TEST(JsonDocument, DeferredCurvesReadBackAsTheWholeParseHasThem) {
+  // The eager parse is the reference: every value inside every deferred element, parsed on
+  // its own, must equal it and sit at the same line, column and key location, with
+  // multi-byte characters before it on its line and elements spanning lines.
+  const std::string text =
+      "{\"film\": {\"spp\": 2},\n"
+      " \"curves\": [\n"
+      "  {\"name\": \"\xC3\xA9t\xC3\xA9\", \"type\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"radius\": {\"k\": [1, 2]}},\n"
+      "  7, null,\n"
+      "  [1, [2, {\"a\": \"b\\\"}\"}]],\n"
+      "  {\"type\": /* ] } */ \"circle\",\n"
+      "   \"center\": [0, 0, 0]}\n"
+      " ],\n"
+      " \"lights\": [{\"type\": \"point\"}]}";
+  const Document eager(text, "doc.json");
+  const Document deferred(text, "doc.json", Deferral::Curves);
+  const Json& curves = eager.root()["curves"];
+  ASSERT_EQ(deferred.root()["curves"].size(), curves.size());
+  // Other members are parsed whole, scalar elements are kept, containers deferred.
+  EXPECT_EQ(deferred.root()["film"], eager.root()["film"]);
+  EXPECT_EQ(deferred.root()["lights"], eager.root()["lights"]);
+  EXPECT_FALSE(eager.isDeferred("/curves", 0));
+  const std::vector<bool> expectDeferred = {true, false, false, true, true};
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    EXPECT_EQ(deferred.isDeferred("/curves", i), expectDeferred[i]) << i;
+    const std::string at = "/curves/" + std::to_string(i);
+    EXPECT_EQ(deferred.valueLoc(at).line, eager.valueLoc(at).line) << at;
+    EXPECT_EQ(deferred.valueLoc(at).column, eager.valueLoc(at).column) << at;
+    if (!expectDeferred[i]) {
+      EXPECT_EQ(deferred.root()["curves"][i], curves[i]);
+      continue;
+    }
+    const Document element(deferred, "/curves", i);
+    EXPECT_EQ(element.root(), curves[i]) << at;
+    std::vector<std::string> pointers;
+    collectPointers(curves[i], at, pointers);
+    for (const std::string& p : pointers) {
+      EXPECT_TRUE(element.contains(p)) << p;
+      const ct::SourceLoc a = eager.valueLoc(p), b = element.valueLoc(p);
+      EXPECT_EQ(b.line, a.line) << p;
+      EXPECT_EQ(b.column, a.column) << p;
+      EXPECT_EQ(b.path, p);
+      EXPECT_EQ(b.file, "doc.json");
+      EXPECT_GT(b.line, 0) << p;
+      EXPECT_EQ(element.keyLoc(p).column, eager.keyLoc(p).column) << p;
+    }
+    // Pointers outside the element are not its values (nor a sibling's that shares a prefix).
+    EXPECT_FALSE(element.contains("/film"));
+    EXPECT_FALSE(element.contains(at + "0"));
+    EXPECT_EQ(element.valueLoc("/film/spp").line, 0);
+  }
+  // Columns count characters: the name's two 2-byte characters come before `type` on its line.
+  const Document first(deferred, "/curves", 0);
+  EXPECT_EQ(first.valueLoc("/curves/0/type").column, lineColOf(text, "\"bezier\"").second - 2);
+}
+
+TEST(JsonDocument, ARootArrayOfCurvesIsDeferredToo) {
+  const std::string text = "[{\"type\": \"bezier\"},\n {\"type\": \"lagrange\", \"points\": [[1, 2]]}]";
+  const Document eager(text, "doc.json");
+  const Document deferred(text, "doc.json", Deferral::Curves);
+  ASSERT_TRUE(deferred.isDeferred("", 1));
+  const Document element(deferred, "", 1);
+  EXPECT_EQ(element.root(), eager.root()[1]);
+  EXPECT_EQ(element.valueLoc("/1/points/0/1").line, 2);
+  EXPECT_EQ(element.valueLoc("/1/points/0/1").column, eager.valueLoc("/1/points/0/1").column);
+  // Only the root object's `curves` is deferred, not a member of that name deeper down.
+  const Document nested("{\"a\": {\"curves\": [{\"x\": 1}]}}", "doc.json", Deferral::Curves);
+  EXPECT_FALSE(nested.isDeferred("/a/curves", 0));
+  EXPECT_EQ(nested.root()["a"]["curves"][0]["x"].get<int>(), 1);
+}
+
+TEST(JsonDocument, DeferredElementsReportTheErrorsOfTheWholeParse) {
+  // Syntax, duplicate keys, nesting: found by the first pass, with the whole parse's message
+  // and location, before anything is read from the document.
+  std::string deep = "{\"curves\": [";
+  for (int i = 0; i < 600; ++i) deep += "[";
+  const std::vector<std::string> texts = {
+      "{\"curves\": [{\"type\": \"bezier\",\n \"points\": [[0, 0] [1, 1]]}]}",
+      "{\"curves\": [{}, {\"type\": \"bezier\", \"motion\": {\"a\": 1,\n \"a\": 2}}]}",
+      "{\"curves\": [{\"type\": \"bezier\", \"type\": \"lagrange\"}]}",
+      "{\"curves\": [[1, {\"k\": [1, 2, {\"x\": 1, \"y\": 2, \"x\": 3}]}]]}",
+      "{\"curves\": [{\"r\": 1e999}]}",
+      "{\"curves\": [{\"r\": tru}]}",
+      deep,
+  };
+  for (const std::string& text : texts) {
+    const ct::SceneError a = documentError(text, Deferral::None);
+    const ct::SceneError b = documentError(text, Deferral::Curves);
+    EXPECT_EQ(std::string(b.what()), std::string(a.what())) << text.substr(0, 80);
+    EXPECT_EQ(b.loc().path, a.loc().path);
+    EXPECT_GT(b.loc().line, 0) << a.what();
+  }
+  // The duplicate key's pointer runs through the deferred element.
+  EXPECT_EQ(documentError(texts[3], Deferral::Curves).loc().path, "/curves/0/1/k/2/x");
+  EXPECT_EQ(documentError(texts[1], Deferral::Curves).loc().path, "/curves/1/motion/a");
+}
+
+TEST(JsonDocument, OverridesThatReachTheCurvesKeepThemParsedWhole) {
+  using ct::json::deferralFor;
+  EXPECT_EQ(deferralFor({}), Deferral::Curves);
+  EXPECT_EQ(deferralFor({{"/film/spp", "4"}, {"/camera/fov", "30"}}), Deferral::Curves);
+  EXPECT_EQ(deferralFor({{"/curvesx", "1"}}), Deferral::Curves);
+  for (const char* p : {"", "/curves", "/curves/0/radius", "/curves/-", "/0/radius", "/-", "/12"})
+    EXPECT_EQ(deferralFor({{"/film/spp", "4"}, {p, "1"}}), Deferral::None) << p;
+}
