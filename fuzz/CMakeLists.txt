@@ -51,7 +51,7 @@ set(bad_inputs ${PROJECT_SOURCE_DIR}/tests/bad_inputs)
 
 # (a) scene text -> SceneDesc -> every curve evaluated, converted to cubic Beziers and
 #     lowered to the backend buffers; `sample` reads its curves through the same parser.
-ct_add_fuzzer(scene SOURCES scene_fuzzer.cpp LIBS ct_geometry ct_scene ct_curves
+ct_add_fuzzer(scene SOURCES scene_fuzzer.cpp LIBS ct_geometry ct_scene ct_curves nlohmann_json::nlohmann_json
               SEEDS ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/seeds/scene ${bad_inputs}
               DICT ${json_dict})
 # (b) sheet text -> SheetDesc (every cell's patched scene).

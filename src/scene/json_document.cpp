@@ -392,9 +392,12 @@ Document::Document(const Document& source, const std::string& arrayPointer, std:
 void Document::parse(std::size_t begin, std::size_t end, Deferral deferral) {
   const std::string_view t = text();
   const char* cursor = t.data() + begin;
-  // Room for as many location nodes as the text could hold values (one per two bytes,
-  // at most kMaxValues): reserved, not touched, so the pool never moves while it fills.
-  m_locPool.reserve(std::min((end - begin) / 2 + 1, kMaxValues));
+  // A whole file: room for as many location nodes as the text could hold values (one per
+  // two bytes, at most kMaxValues), reserved, not touched, so the pool never moves while it
+  // fills. An element is parsed once per curve: room for what a curve holds (about a value
+  // per 10 bytes) rather than 16 bytes per 2 of its text, 1.7 KB for a 4-point strand.
+  const std::size_t room = m_source ? (end - begin) / 8 + 8 : (end - begin) / 2 + 1;
+  m_locPool.reserve(std::min(room, kMaxValues));
   LocatingSax sax(*this, &cursor, deferral);
   sax.setParseBegin(begin);
   nlohmann::ordered_json::sax_parse(CountingIterator(t.data() + begin, &cursor),

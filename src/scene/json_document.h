@@ -22,11 +22,12 @@ using Json = nlohmann::ordered_json;
 /// Escapes one JSON pointer reference token ("~" -> "~0", "/" -> "~1").
 std::string escapeToken(std::string_view token);
 
-/// Which arrays a Document leaves unparsed element by element. A scene of 10^6 strands holds
-/// 3 * 10^7 values: as one DOM with locations they took 2.3 GB and 10 s to build. With the
-/// curves deferred, the parse checks their syntax (every error it reported before, at the
+/// Which arrays a Document leaves unparsed element by element. Loading a scene file of 10^6
+/// strands (3 * 10^7 values) as one DOM with locations peaked at 2.3 GB and took 10.5 s. With
+/// the curves deferred, the parse checks their syntax (every error it reported before, at the
 /// same place) and keeps only where each element's text lies; each element is parsed on its
-/// own when it is read (Document's element constructor), in parallel, and freed after.
+/// own when it is read (Document's element constructor), in parallel, and freed after: 0.75 GB
+/// and 7.5 s.
 enum class Deferral {
   None,
   /// The elements of the root object's "curves" array, or of a root array (a bare list of
@@ -134,3 +135,12 @@ class Document {
 };
 
 }  // namespace ct::json
+
+namespace ct {
+
+/// parseScene with the document's deferral given rather than chosen from the overrides:
+/// the tests and the scene fuzzer hold the two parses to the same scenes and messages.
+SceneDesc parseSceneWith(std::string text, const std::string& path,
+                         const std::vector<SceneOverride>& overrides, json::Deferral deferral);
+
+}  // namespace ct

@@ -568,10 +568,16 @@ SceneDesc parseDocument(const json::Document& doc) {
 
 }  // namespace
 
-SceneDesc parseScene(std::string text, const std::string& path, const std::vector<SceneOverride>& overrides) {
-  json::Document doc(std::move(text), path, json::deferralFor(overrides));
+SceneDesc parseSceneWith(std::string text, const std::string& path,
+                         const std::vector<SceneOverride>& overrides, json::Deferral deferral) {
+  json::Document doc(std::move(text), path, deferral);
   for (const SceneOverride& o : overrides) doc.applyOverride(o);
   return parseDocument(doc);
+}
+
+SceneDesc parseScene(std::string text, const std::string& path, const std::vector<SceneOverride>& overrides) {
+  const json::Deferral deferral = json::deferralFor(overrides);
+  return parseSceneWith(std::move(text), path, overrides, deferral);
 }
 
 SceneDesc loadScene(const std::string& path, const std::vector<SceneOverride>& overrides) {

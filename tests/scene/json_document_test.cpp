@@ -4,6 +4,10 @@
 
 #include "scene_test_support.h"
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 using ct::test::lineColOf;
 
 namespace {
@@ -295,4 +299,67 @@ TEST(JsonDocument, OverridesThatReachTheCurvesKeepThemParsedWhole) {
   EXPECT_EQ(deferralFor({{"/curvesx", "1"}}), Deferral::Curves);
   for (const char* p : {"", "/curves", "/curves/0/radius", "/curves/-", "/0/radius", "/-", "/12"})
     EXPECT_EQ(deferralFor({{"/film/spp", "4"}, {p, "1"}}), Deferral::None) << p;
+}
+
+namespace {
+
+/// What a parse made of the curves, or the message it threw: equal strings, equal outcomes.
+std::string parseOutcome(const std::string& text, const std::string& path, Deferral deferral) {
+  try {
+    const ct::SceneDesc s = ct::parseSceneWith(text, path, {}, deferral);
+    std::ostringstream out;
+    out.precision(17);
+    out << s.curves.size() << " curves, " << s.materials.size() << " materials, " << s.lights.size()
+        << " lights\n";
+    for (const ct::CurveDesc& c : s.curves) {
+      out << c.name << " " << c.curve->kind() << " " << c.loc.file << ":" << c.loc.line << ":" << c.loc.column
+          << " " << c.loc.path << " material " << c.material << " shape " << static_cast<int>(c.shape)
+          << " motion " << (c.motion != nullptr) << " radius";
+      for (double r : c.radius.values) out << " " << r;
+      for (const ct::Vec3& p : c.curve->controlPoints()) out << " (" << p.x << " " << p.y << " " << p.z << ")";
+      out << "\n";
+    }
+    return out.str();
+  } catch (const ct::SceneError& e) {
+    return std::string("error: ") + e.what();
+  }
+}
+
+}  // namespace
+
+TEST(JsonDocument, DeferredAndWholeParsesMakeTheSameScenesAndErrors) {
+  // Every shipped scene (curve file entries, motion, overlays, ...) and scenes with errors
+  // inside and outside the curves: the deferred parse must give what the whole parse gives.
+  std::vector<std::pair<std::string, std::string>> cases;  // path, text
+  const std::filesystem::path dir = std::filesystem::path(CT_SOURCE_DIR) / "scenes";
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".json") continue;
+    std::ifstream in(entry.path());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    cases.emplace_back(entry.path().string(), ss.str());
+  }
+  ASSERT_GE(cases.size(), 10u);
+  for (const char* text : {
+           R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]], "material": "nope"}]})",
+           R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]], "name": "a"},
+                          {"type": "bezier", "points": [[0,0],[1,1]], "name": "a"}]})",
+           R"({"curves": [{"type": "lagrange", "points": [[0,0],[1,1],[2,0]], "params": [0, 0.5, 0.5]}]})",
+           R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]]}, 5]})",
+           R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]]}], "film": {"spp": -1}})",
+           R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]], "radius": -1}], "film": {"spp": 2}})",
+           R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]], "material": "m"}],
+               "materials": {"m": {"type": "diffuse"}}})",
+           R"([{"type": "bezier", "points": [[0,0],[1,1]]}, {"type": "bspline", "degree": 1,
+               "points": [[0,0],[1,1],[2,0]], "knots": [0, 0, 0.7, 0.6, 1]}])",
+           R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]], "file": "x.hair"}]})",
+       })
+    cases.emplace_back("scene.json", text);
+  int errors = 0;
+  for (const auto& [path, text] : cases) {
+    const std::string whole = parseOutcome(text, path, Deferral::None);
+    EXPECT_EQ(parseOutcome(text, path, Deferral::Curves), whole) << path << "\n" << text.substr(0, 200);
+    errors += whole.rfind("error: ", 0) == 0;
+  }
+  EXPECT_GE(errors, 7);  // the error cases do fail (each in its own way, checked elsewhere)
 }
