@@ -145,26 +145,35 @@ std::size_t Node::choice(const std::vector<std::string>& names, std::string_view
        quotedList(names) + ")");
 }
 
+double Node::elementNumber(std::size_t i, double lo, double hi) const {
+  const Json& e = (*m_value)[i];
+  if (e.is_number()) {
+    const double v = e.get<double>();
+    if (std::isfinite(v) && v >= lo && v <= hi) return v;
+  }
+  return at(i).number(lo, hi);  // throws the located message
+}
+
 Vec3 Node::point() const {
   if (!isArray() || m_value->size() < 2 || m_value->size() > 3)
     typeError("a point [x, y] or [x, y, z]");
   Vec3 p(0.0);
   for (std::size_t i = 0; i < m_value->size(); ++i)
-    p[static_cast<int>(i)] = at(i).number(-kMaxCoordinate, kMaxCoordinate);
+    p[static_cast<int>(i)] = elementNumber(i, -kMaxCoordinate, kMaxCoordinate);
   return p;
 }
 
 Vec3 Node::vec3() const {
   if (!isArray() || m_value->size() != 3) typeError("an array of 3 numbers [x, y, z]");
-  return Vec3(at(0).number(-kMaxCoordinate, kMaxCoordinate),
-              at(1).number(-kMaxCoordinate, kMaxCoordinate),
-              at(2).number(-kMaxCoordinate, kMaxCoordinate));
+  return Vec3(elementNumber(0, -kMaxCoordinate, kMaxCoordinate),
+              elementNumber(1, -kMaxCoordinate, kMaxCoordinate),
+              elementNumber(2, -kMaxCoordinate, kMaxCoordinate));
 }
 
 Vec3 Node::color() const {
   if (isNumber()) return Vec3(number(0.0));
   if (!isArray() || m_value->size() != 3) typeError("an RGB colour [r, g, b] or one number");
-  return Vec3(at(0).number(0.0), at(1).number(0.0), at(2).number(0.0));
+  return Vec3(elementNumber(0, 0.0, 1e300), elementNumber(1, 0.0, 1e300), elementNumber(2, 0.0, 1e300));
 }
 
 std::vector<Vec3> Node::points(std::size_t minCount, std::size_t maxCount) const {
@@ -177,7 +186,19 @@ std::vector<Vec3> Node::points(std::size_t minCount, std::size_t maxCount) const
     fail("expected at least " + std::to_string(minCount) + " points, got " + std::to_string(n));
   std::vector<Vec3> r;
   r.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) r.push_back(at(i).point());
+  for (std::size_t i = 0; i < n; ++i) {
+    // A point that point() would accept is read in place; the others go through point()
+    // for its message.
+    const Json& e = (*m_value)[i];
+    Vec3 p(0.0);
+    bool plain = e.is_array() && e.size() >= 2 && e.size() <= 3;
+    for (std::size_t k = 0; plain && k < e.size(); ++k) {
+      const double v = e[k].is_number() ? e[k].get<double>() : NAN;
+      plain = std::isfinite(v) && v >= -kMaxCoordinate && v <= kMaxCoordinate;
+      p[static_cast<int>(k)] = v;
+    }
+    r.push_back(plain ? p : at(i).point());
+  }
   return r;
 }
 
@@ -191,7 +212,7 @@ std::vector<double> Node::numbers(std::size_t minCount, std::size_t maxCount) co
     fail("expected at least " + std::to_string(minCount) + " numbers, got " + std::to_string(n));
   std::vector<double> r;
   r.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) r.push_back(at(i).number());
+  for (std::size_t i = 0; i < n; ++i) r.push_back(elementNumber(i, -1e300, 1e300));
   return r;
 }
 

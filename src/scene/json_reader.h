@@ -71,6 +71,9 @@ class Node {
 
  private:
   [[noreturn]] void typeError(const std::string& expected) const;
+  /// Element i as number() of it would return it, read without making its Node (and its
+  /// pointer string, needed only for a message: at 10^6 curves, 16 strings per curve).
+  double elementNumber(std::size_t i, double lo, double hi) const;
 
   const Document* m_doc;
   const Json* m_value;

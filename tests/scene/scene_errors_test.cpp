@@ -374,3 +374,31 @@ TEST(SceneErrors, ManyCurvesReportTheFirstProblemInFileOrder) {
   ASSERT_EQ(ok.curves.size(), 400u);
   for (std::size_t i = 0; i < ok.curves.size(); ++i) EXPECT_EQ(ok.curves[i].name, "c" + std::to_string(i));
 }
+
+TEST(SceneErrors, BadCoordinatesAreLocatedAtTheirElement) {
+  // Points, vectors, colours and number lists are read without a node per element; a bad
+  // element must still be reported at its own pointer with the element's message.
+  struct Case {
+    std::string text;
+    std::string path;
+    std::string detail;
+  };
+  const std::vector<Case> cases = {
+      {R"({"curves": [{"type": "bezier", "points": [[0,0],[1,"a"]]}]})", "/curves/0/points/1/1", "a number"},
+      {R"({"curves": [{"type": "bezier", "points": [[0,0],[1,2,3,4]]}]})", "/curves/0/points/1", "a point [x, y] or [x, y, z]"},
+      {R"({"curves": [{"type": "bezier", "points": [[0,0],7]}]})", "/curves/0/points/1", "a point [x, y] or [x, y, z]"},
+      {R"({"curves": [{"type": "bezier", "points": [[0,0],[0,-2e12]]}]})", "/curves/0/points/1/1", "must be between"},
+      {R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]]}], "materials": {"m": {"color": [0.5, -1, 0]}}})",
+       "/materials/m/color/1", "must be at least 0"},
+      {R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]]}], "camera": {"eye": [0, null, 1]}})", "/camera/eye/1",
+       "a number"},
+      {R"({"curves": [{"type": "lagrange", "points": [[0,0],[1,1],[2,0]], "params": [0, true, 1]}]})",
+       "/curves/0/params/1", "a number"},
+  };
+  for (const Case& c : cases) {
+    const ct::SceneError e = parseError(c.text);
+    EXPECT_EQ(e.loc().path, c.path) << e.what();
+    EXPECT_NE(e.detail().find(c.detail), std::string::npos) << e.what();
+    EXPECT_GT(e.loc().line, 0) << e.what();
+  }
+}
