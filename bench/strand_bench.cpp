@@ -4,9 +4,10 @@
 //                [--shape round|flat|all] [--res 512] [--spp 1] [--path-spp 1] [--threads 0]
 //                [--seed 1] [--raw full|basic|none] [--no-split] [--split-ratio K]
 //                [--split-per-ray P] [--split-refine P] [--chords TOL] [--scaling]
-//                [--ratio-threads 1] [--raw-only NAME,NAME...]
+//                [--ratio-threads 1] [--raw-only NAME,NAME...] [--no-load]
 //   strand_bench --write-scene FILE --variant single|multi --n N --shape round|flat
 //                [--res 512] [--spp 1] [--seed 1]
+//   strand_bench --time-load FILE [--whole]
 //
 // Every (variant, shape, N) is measured in a child process of its own (this binary
 // with --child), so the peak RSS it reports (VmHWM) belongs to that configuration
@@ -14,6 +15,10 @@
 // 1 spp, shading included) and the path tracer, then traces the very same camera rays
 // through bare Embree scenes of the same curves (raw_embree.h) and prints "key value"
 // lines that the parent collects into a table and, with --json, a JSON file.
+// Then (unless --no-load) it writes the configuration as a scene file and times what
+// `curvetrace render` does with one before its build: the file read and parsed into a
+// SceneDesc (--time-load, a child of its own for its peak), with the curves parsed one by
+// one as curvetrace does (json::Deferral) and, for comparison, whole (--whole).
 // Exit status: 0, or 1 when a child crashed or curvetrace and raw Embree disagree on
 // which camera rays hit (never because of timing).
 
@@ -24,6 +29,9 @@
 #include "geometry/embree_scene.h"
 #include "geometry/flat_tessellation.h"
 #include "render/renderer.h"
+#include "scene/file_text.h"
+#include "scene/json_document.h"
+#include "scene/scene_parser.h"
 
 #include <tbb/info.h>
 
@@ -32,6 +40,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -62,6 +71,9 @@ struct Options {
   bool child = false;
   std::string json;
   std::string writeScene;
+  std::string timeLoad;  ///< --time-load: load this scene file, nothing else
+  bool whole = false;    ///< --whole: ... parsing it whole (no deferred curves)
+  bool load = true;      ///< the parent times the scene file of each configuration
   std::vector<std::size_t> sizes;
   std::vector<std::string> variants{"single", "multi"};
   std::vector<std::string> shapes{"round", "flat"};
@@ -109,6 +121,9 @@ Options parseArgs(int argc, char** argv) {
     else if (a == "--child") o.child = true;
     else if (a == "--json") o.json = value(i);
     else if (a == "--write-scene") o.writeScene = value(i);
+    else if (a == "--time-load") o.timeLoad = value(i);
+    else if (a == "--whole") o.whole = true;
+    else if (a == "--no-load") o.load = false;
     else if (a == "--sizes") { o.sizes.clear(); for (auto& s : splitList(value(i))) o.sizes.push_back(std::stoull(s)); }
     else if (a == "--variant") { const std::string v = value(i); o.variants = v == "all" ? std::vector<std::string>{"single", "multi"} : splitList(v); }
     else if (a == "--shape") { const std::string v = value(i); o.shapes = v == "all" ? std::vector<std::string>{"round", "flat"} : splitList(v); }
@@ -242,6 +257,26 @@ Throughput primaryThroughput(SceneDesc& desc, const TraceableScene& scene, int t
     if (film && r == 0) *film = std::move(res.film);
   }
   return t;
+}
+
+/// --time-load: the scene file to a SceneDesc, as `curvetrace render` loads it (or whole).
+int runTimeLoad(const Options& o) {
+  const auto t0 = Clock::now();
+  const double cpu0 = processCpuSeconds();
+  SceneDesc desc;
+  if (o.whole) {
+    FileText file = readFileText(o.timeLoad, std::uintmax_t{1} << 30);
+    if (file.status != FileText::Status::Ok) throw std::runtime_error(file.problem("scene file"));
+    desc = parseSceneWith(std::move(file.text), o.timeLoad, {}, json::Deferral::None);
+  } else {
+    desc = loadScene(o.timeLoad);
+  }
+  emit("load_s", since(t0));
+  emit("load_cpu_s", processCpuSeconds() - cpu0);
+  emit("load_peak_mib", procStatusMiB("VmHWM:"));
+  emit("rss_after_mib", procStatusMiB("VmRSS:"));
+  emit("curves", static_cast<double>(desc.curves.size()));
+  return 0;
 }
 
 int runChild(const Options& o) {
@@ -445,6 +480,40 @@ bool runOne(const Options& o, const std::string& variant, const std::string& sha
   return status == 0;
 }
 
+/// Runs `strand_bench ARGS` and adds its "key value" lines to out, keys prefixed.
+bool runCollect(const std::string& args, const std::string& prefix, Result& out) {
+  const std::string cmd = "'" + selfPath() + "' " + args;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return false;
+  char line[512];
+  while (std::fgets(line, sizeof line, pipe)) {
+    std::string s(line);
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+    const auto sp = s.find(' ');
+    if (sp != std::string::npos) out[prefix + s.substr(0, sp)] = s.substr(sp + 1);
+  }
+  return pclose(pipe) == 0;
+}
+
+/// Writes the configuration as a scene file and times its load both ways (file.*, whole.*).
+bool timeSceneFile(const Options& o, const std::string& variant, const std::string& shape, std::size_t n, Result& out) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+      ("strand_bench_" + std::to_string(getpid()) + "_" + variant + "_" + shape + "_" + std::to_string(n) + ".json");
+  {
+    std::ofstream f(path);
+    writeStrandFieldJson(fieldParams(o, variant, shape, n), f);
+    if (!f) return false;
+  }
+  std::error_code ec;
+  out["file_mb"] = std::to_string(static_cast<double>(std::filesystem::file_size(path, ec)) * 1e-6);
+  const std::string quoted = "'" + path.string() + "'";
+  const bool ok = runCollect("--time-load " + quoted, "file.", out) &&
+                  runCollect("--time-load " + quoted + " --whole", "whole.", out) &&
+                  num(out, "file.curves") == num(out, "whole.curves");
+  std::filesystem::remove(path, ec);
+  return ok;
+}
+
 void printTable(const std::vector<Result>& results) {
   std::printf("\n%-6s %-5s %8s %9s %6s %7s %7s %8s %8s %8s %7s %8s %6s %8s %6s %7s\n", "var", "shape", "N",
               "segments", "split", "conv_s", "bvh_s", "prim_Mr", "ct_cpuMr", "rawcpuMr", "ratio", "path_Mr", "ksps",
@@ -456,6 +525,17 @@ void printTable(const std::vector<Result>& results) {
                 num(r, "primary_mrays"), num(r, "ct_primary_cpu_mrays"), num(r, "best_raw_mrays"), num(r, "ratio"),
                 num(r, "path_mrays"), num(r, "path_samples_per_s") * 1e-3, num(r, "peak_rss_mib"),
                 num(r, "build_rss_bytes_per_segment"), num(r, "hitdiff.percurve_split_robust"));
+  }
+  if (results.front().count("file.load_s")) {
+    std::printf("\nscene file -> SceneDesc (what render does before its build; curves parsed one by one, and whole)\n");
+    std::printf("%-6s %-5s %8s %8s %8s %9s %9s %9s %9s\n", "var", "shape", "N", "file_MB", "load_s", "peak_MiB",
+                "whole_s", "whole_MiB", "rss_MiB");
+    for (const Result& r : results) {
+      if (!r.count("file.load_s")) continue;
+      std::printf("%-6s %-5s %8s %8.1f %8.3f %9.1f %9.3f %9.1f %9.1f\n", r.at("variant").c_str(), r.at("shape").c_str(),
+                  r.at("n").c_str(), num(r, "file_mb"), num(r, "file.load_s"), num(r, "file.load_peak_mib"),
+                  num(r, "whole.load_s"), num(r, "whole.load_peak_mib"), num(r, "file.rss_after_mib"));
+    }
   }
   // The raw variants, one table per configuration.
   for (const Result& r : results) {
@@ -513,7 +593,8 @@ int runParent(Options o) {
       for (std::size_t n : o.sizes) {
         Result r;
         const auto t0 = Clock::now();
-        const bool ok = runOne(o, variant, shape, n, r);
+        bool ok = runOne(o, variant, shape, n, r);
+        if (ok && o.load) ok = timeSceneFile(o, variant, shape, n, r);
         std::fprintf(stderr, "strand_bench: %s %s N=%zu: %s (%.1f s)\n", variant.c_str(), shape.c_str(), n,
                      ok ? "ok" : "FAILED", since(t0));
         if (!ok) status = 1;
@@ -546,6 +627,7 @@ int main(int argc, char** argv) {
       if (!out) throw std::runtime_error("error writing " + o.writeScene);
       return 0;
     }
+    if (!o.timeLoad.empty()) return runTimeLoad(o);
     return o.child ? runChild(o) : runParent(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "strand_bench: error: %s\n", e.what());
