@@ -452,34 +452,6 @@ std::string selfPath() {
   return buf;
 }
 
-bool runOne(const Options& o, const std::string& variant, const std::string& shape, std::size_t n, Result& out) {
-  std::ostringstream cmd;
-  cmd << "'" << selfPath() << "' --child --variant " << variant << " --shape " << shape << " --n " << n << " --res "
-      << o.res << " --spp " << o.spp << " --path-spp " << o.pathSpp << " --threads " << o.threads << " --seed "
-      << o.seed << " --raw " << o.raw << " --split-ratio " << o.splitRatio << " --split-per-ray " << o.splitPerRay
-      << " --split-refine " << o.splitRefine << " --chords " << o.chords
-      << (o.split ? "" : " --no-split")
-      << " --ratio-threads " << o.ratioThreads << (o.scaling ? " --scaling" : "") << (o.quick ? " --quick" : "");
-  if (!o.rawOnly.empty()) {
-    cmd << " --raw-only ";
-    for (std::size_t i = 0; i < o.rawOnly.size(); ++i) cmd << (i ? "," : "") << o.rawOnly[i];
-  }
-  FILE* pipe = popen(cmd.str().c_str(), "r");
-  if (!pipe) return false;
-  char line[512];
-  while (std::fgets(line, sizeof line, pipe)) {
-    std::string s(line);
-    while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
-    const auto sp = s.find(' ');
-    if (sp != std::string::npos) out[s.substr(0, sp)] = s.substr(sp + 1);
-  }
-  const int status = pclose(pipe);
-  out["variant"] = variant;
-  out["shape"] = shape;
-  out["n"] = std::to_string(n);
-  return status == 0;
-}
-
 /// Runs `strand_bench ARGS` and adds its "key value" lines to out, keys prefixed.
 bool runCollect(const std::string& args, const std::string& prefix, Result& out) {
   const std::string cmd = "'" + selfPath() + "' " + args;
@@ -493,6 +465,25 @@ bool runCollect(const std::string& args, const std::string& prefix, Result& out)
     if (sp != std::string::npos) out[prefix + s.substr(0, sp)] = s.substr(sp + 1);
   }
   return pclose(pipe) == 0;
+}
+
+bool runOne(const Options& o, const std::string& variant, const std::string& shape, std::size_t n, Result& out) {
+  std::ostringstream args;
+  args << "--child --variant " << variant << " --shape " << shape << " --n " << n << " --res "
+       << o.res << " --spp " << o.spp << " --path-spp " << o.pathSpp << " --threads " << o.threads << " --seed "
+       << o.seed << " --raw " << o.raw << " --split-ratio " << o.splitRatio << " --split-per-ray " << o.splitPerRay
+       << " --split-refine " << o.splitRefine << " --chords " << o.chords
+       << (o.split ? "" : " --no-split")
+       << " --ratio-threads " << o.ratioThreads << (o.scaling ? " --scaling" : "") << (o.quick ? " --quick" : "");
+  if (!o.rawOnly.empty()) {
+    args << " --raw-only ";
+    for (std::size_t i = 0; i < o.rawOnly.size(); ++i) args << (i ? "," : "") << o.rawOnly[i];
+  }
+  const bool ok = runCollect(args.str(), "", out);
+  out["variant"] = variant;
+  out["shape"] = shape;
+  out["n"] = std::to_string(n);
+  return ok;
 }
 
 /// Writes the configuration as a scene file and times its load both ways (file.*, whole.*).

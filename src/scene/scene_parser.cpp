@@ -485,7 +485,7 @@ void parseCurves(const Node& n, const Context& ctx, SceneDesc& scene) {
       const Node entry = json::element(n, i, own);
       const auto resolve = [&ctx](const std::string& f) { return ctx.resolve(f); };
       for (CurveDesc& c : json::parseCurveFile(entry, i, materials, resolve, scene.materials,
-                                               kMaxCurves - scene.curves.size() - curves.size())) {
+                                               kMaxCurves - curves.size())) {
         if (!names.emplace(c.name, i).second) entry.fail("duplicate curve name `" + c.name + "`");
         curves.push_back(std::move(c));
       }
@@ -504,12 +504,8 @@ void parseCurves(const Node& n, const Context& ctx, SceneDesc& scene) {
     }
     if (anyFileEntry) curves.push_back(std::move(c));
   }
-  if (!anyFileEntry) curves = std::move(parsed);
-  if (scene.curves.empty()) {
-    scene.curves = std::move(curves);
-  } else {
-    for (CurveDesc& c : curves) scene.curves.push_back(std::move(c));
-  }
+  // A scene has one list of curves (its `curves`, or the whole file as a bare array).
+  scene.curves = anyFileEntry ? std::move(curves) : std::move(parsed);
 }
 
 SceneDesc parseDocument(const json::Document& doc) {
