@@ -472,11 +472,10 @@ std::size_t memberIndex(const Json& object, const std::string& key) {
 const Document::LocNode* Document::findLoc(const std::string& pointer) const {
   const Json* j = &m_root;
   const LocNode* n = &m_rootLoc;
-  // An element's root is at m_rootPointer: the rest of the pointer is inside it.
-  if (pointer.compare(0, m_rootPointer.size(), m_rootPointer) != 0) return nullptr;
-  if (pointer.size() == m_rootPointer.size()) return n;
-  if (pointer[m_rootPointer.size()] != '/') return nullptr;
-  for (const std::string& tok : splitPointer(pointer.substr(m_rootPointer.size()))) {
+  std::string rest;
+  if (!insideRoot(pointer, rest)) return nullptr;
+  if (rest.empty()) return n;
+  for (const std::string& tok : splitPointer(rest)) {
     std::size_t index = SIZE_MAX;
     if (j->is_object()) {
       index = memberIndex(*j, tok);
@@ -507,11 +506,19 @@ std::uint32_t Document::growChildren(std::uint32_t at, std::uint32_t count) {
   return first;
 }
 
-bool Document::contains(const std::string& pointer) const {
+bool Document::insideRoot(const std::string& pointer, std::string& rest) const {
+  // An element's root is at m_rootPointer: the rest of the pointer is inside it.
   const std::size_t n = m_rootPointer.size();
   if (pointer.compare(0, n, m_rootPointer) != 0 || (pointer.size() > n && pointer[n] != '/')) return false;
+  rest = pointer.substr(n);
+  return true;
+}
+
+bool Document::contains(const std::string& pointer) const {
+  std::string rest;
+  if (!insideRoot(pointer, rest)) return false;
   try {
-    return m_root.contains(Json::json_pointer(pointer.substr(m_rootPointer.size())));
+    return m_root.contains(Json::json_pointer(rest));
   } catch (const std::exception&) {  // not a well-formed pointer
     return false;
   }

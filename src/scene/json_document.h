@@ -96,6 +96,8 @@ class Document {
  private:
   friend class LocatingSax;
   SourceLoc locFromOffset(const std::string& pointer, std::uint32_t offset) const;
+  /// Whether pointer (of the whole file) is m_root or inside it; `rest` gets the part below m_root.
+  bool insideRoot(const std::string& pointer, std::string& rest) const;
   /// The location node at pointer, or nullptr when the pointer does not resolve.
   const LocNode* findLoc(const std::string& pointer) const;
   /// Gives node `at` (m_rootLoc for kRootLoc, else m_locPool[at]) room for `count`
