@@ -3,6 +3,7 @@
 #include "curves/check.h"
 
 #include <algorithm>
+#include <bitset>
 #include <cstring>
 #include <iterator>
 #include <limits>
@@ -25,9 +26,11 @@ std::string escapeToken(std::string_view token) {
 
 namespace {
 
-/// A char iterator that publishes how far nlohmann's lexer has read. The SAX
-/// events carry no positions, but each fires right after the token it
-/// reports was scanned, so the read position locates the token.
+/// A char iterator for nlohmann's lexer whose read position is the parse's cursor, shared
+/// with the SAX handler. The SAX events carry no positions, but each fires right after the
+/// token it reports was scanned, so the cursor locates the token; and a handler that has
+/// skimmed a deferred array moves the cursor to its closing bracket, which the lexer then
+/// reads next. The end iterator sits at a fixed place.
 class CountingIterator {
  public:
   using iterator_category = std::input_iterator_tag;
@@ -36,11 +39,11 @@ class CountingIterator {
   using pointer = const char*;
   using reference = const char&;
 
-  CountingIterator(const char* p, const char** sink) : m_p(p), m_sink(sink) {}
-  reference operator*() const { return *m_p; }
+  explicit CountingIterator(const char** cursor) : m_cursor(cursor) {}
+  explicit CountingIterator(const char* fixed) : m_fixed(fixed) {}
+  reference operator*() const { return *at(); }
   CountingIterator& operator++() {
-    ++m_p;
-    *m_sink = m_p;
+    ++*m_cursor;  // only the begin iterator is advanced
     return *this;
   }
   CountingIterator operator++(int) {
@@ -48,12 +51,13 @@ class CountingIterator {
     ++*this;
     return old;
   }
-  bool operator==(const CountingIterator& o) const { return m_p == o.m_p; }
-  bool operator!=(const CountingIterator& o) const { return m_p != o.m_p; }
+  bool operator==(const CountingIterator& o) const { return at() == o.at(); }
+  bool operator!=(const CountingIterator& o) const { return at() != o.at(); }
 
  private:
-  const char* m_p;
-  const char** m_sink;
+  const char* at() const { return m_cursor ? *m_cursor : m_fixed; }
+  const char** m_cursor = nullptr;
+  const char* m_fixed = nullptr;
 };
 
 /// Deeper nesting is surely not a scene, and the location tree is destroyed recursively.
@@ -61,8 +65,130 @@ constexpr std::size_t kMaxNesting = 512;
 /// About 3 GB of parsed document; a 10^6-strand scene of 8 points per strand has 33 million.
 constexpr std::size_t kMaxValues = 64'000'000;
 
+/// What a number or a literal (true, false, null) is written with.
+bool isTokenChar(char c) {
+  const char lower = static_cast<char>(c | 0x20);
+  return (c >= '0' && c <= '9') || (lower >= 'a' && lower <= 'z') || c == '+' || c == '-' || c == '.';
+}
+
 bool isNumberChar(char c) {
   return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
+}
+
+/// What a quick scan of a deferred array found: where each element's text lies, how many
+/// JSON values they hold, and where the array's closing bracket is.
+struct Skim {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> spans;  ///< [begin, end) of each element
+  std::size_t values = 0;
+  std::size_t close = 0;
+};
+
+/// Goes over the elements of the array whose '[' ends just before `p`, without converting a
+/// number or building a string: the first pass of a 10^6-strand file lexed every number of
+/// every curve with nlohmann's lexer (2.4 of the load's 7 s), only to throw it away, and the
+/// element's own parse lexes it again. The scan checks only what marks out the elements
+/// (strings, comments, brackets) and what lies between them (white space, comments, one
+/// comma); each element is then parsed, and so checked in full, on its own. Valid JSON is
+/// scanned exactly. Anything it is not sure of (an element that is not an object or array,
+/// stray text between elements, a NUL byte, a bad comment, nesting near the limit) makes it
+/// give up (false), and the first pass lexes the array as it always did.
+bool skimElements(std::string_view t, std::size_t p, std::size_t end, std::size_t depthBase, Skim& out) {
+  // White space and comments, as nlohmann's lexer skips them (comments are allowed).
+  const auto skipSpace = [&]() {
+    while (p < end) {
+      const char c = t[p];
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+        ++p;
+        continue;
+      }
+      if (c != '/' || p + 1 >= end) return true;
+      if (t[p + 1] == '/') {
+        p += 2;
+        while (p < end && t[p] != '\n' && t[p] != '\r') {
+          if (t[p] == '\0') return false;  // the lexer ends the comment there: not ours to judge
+          ++p;
+        }
+      } else if (t[p + 1] == '*') {
+        const std::size_t close = t.find("*/", p + 2);
+        if (close == std::string_view::npos || close + 2 > end ||
+            t.substr(p + 2, close - p - 2).find('\0') != std::string_view::npos)
+          return false;
+        p = close + 2;
+      } else {
+        return true;  // not a comment: the caller sees the '/'
+      }
+    }
+    return true;
+  };
+  // One element, an object or array at t[p]: p ends just past its closing bracket.
+  std::bitset<kMaxNesting> isObject;
+  const auto skimElement = [&]() {
+    std::size_t depth = 0;
+    bool keyNext = false;  // the next string is an object's key, not a value
+    while (p < end) {
+      const char c = t[p];
+      switch (c) {
+        case ' ': case '\t': case '\n': case '\r': case '/':
+          if (!skipSpace() || p >= end || t[p] == '/') return false;
+          break;
+        case '{': case '[':
+          if (depthBase + depth >= kMaxNesting) return false;  // the lexing pass says where
+          ++out.values;
+          isObject[depth++] = c == '{';
+          keyNext = c == '{';
+          ++p;
+          break;
+        case '}': case ']':
+          ++p;
+          if (--depth == 0) return true;
+          keyNext = false;
+          break;
+        case '"':
+          if (!keyNext) ++out.values;
+          keyNext = false;
+          for (++p; p < end && t[p] != '"'; ++p)
+            if (t[p] == '\\') ++p;  // an escaped character, perhaps a quote
+          if (p >= end) return false;
+          ++p;
+          break;
+        case ':':
+          keyNext = false;
+          ++p;
+          break;
+        case ',':
+          keyNext = isObject[depth - 1];
+          ++p;
+          break;
+        case '\0':
+          return false;  // the lexer's end of input
+        default:  // a number or a literal; anything else is refused by the element's parse
+          ++out.values;
+          keyNext = false;
+          do ++p;
+          while (p < end && isTokenChar(t[p]));
+      }
+    }
+    return false;
+  };
+
+  if (!skipSpace()) return false;
+  if (p < end && t[p] == ']') {
+    out.close = p;
+    return true;
+  }
+  while (true) {
+    if (!skipSpace() || p >= end || (t[p] != '{' && t[p] != '[')) return false;
+    const std::size_t begin = p;
+    if (!skimElement()) return false;
+    out.spans.emplace_back(static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(p));
+    if (!skipSpace() || p >= end) return false;
+    if (t[p] == ']') {
+      out.close = p;
+      return true;
+    }
+    if (t[p] != ',') return false;
+    ++p;
+  }
 }
 
 /// nlohmann's message without its "[json.exception...] parse error at line L, column C: " prefix.
@@ -93,8 +219,8 @@ class LocatingSax {
   using NumberUnsigned = Json::number_unsigned_t;
   using NumberFloat = Json::number_float_t;
 
-  LocatingSax(Document& doc, const char* const* cursor, Deferral deferral)
-      : m_doc(doc), m_text(doc.text()), m_cursor(cursor), m_deferral(deferral) {}
+  LocatingSax(Document& doc, const char** cursor, std::size_t end, Deferral deferral)
+      : m_doc(doc), m_text(doc.text()), m_cursor(cursor), m_end(end), m_deferral(deferral) {}
 
   bool null() { return add(nullptr, literalStart(4)); }
   bool boolean(bool v) { return add(v, literalStart(v ? 4 : 5)); }
@@ -127,7 +253,9 @@ class LocatingSax {
 
   bool parse_error(std::size_t position, const std::string&,
                    const nlohmann::detail::exception& ex) {
-    // position counts the characters read from the parse's start, including the offending one.
+    // position counts the characters the lexer read from the parse's start, including the
+    // offending one. (Not those of a skimmed array; but errors of a skimmed parse are not
+    // reported: the Document parses again, lexing the array.)
     std::size_t offset = m_parseBegin + (position > 0 ? position - 1 : 0);
     if (ex.id == 406) offset = numberStart();  // number overflow: point at the number
     offset = std::min(offset, m_text.size());
@@ -138,6 +266,7 @@ class LocatingSax {
   }
 
   void setParseBegin(std::size_t begin) { m_parseBegin = begin; }
+  std::size_t values() const { return m_values; }
 
  private:
   /// An open container: its value, where its own location node is (Document::kRootLoc
@@ -283,7 +412,7 @@ class LocatingSax {
 
   /// The root array, or the root object's "curves" (Deferral::Curves).
   bool defersElements(const Json& opened) const {
-    if (m_deferral != Deferral::Curves || !opened.is_array()) return false;
+    if (m_deferral == Deferral::None || !opened.is_array()) return false;
     return m_stack.empty() || (m_stack.size() == 1 && m_stack[0].container->is_object() && m_stack[0].key == "curves");
   }
 
@@ -320,7 +449,27 @@ class LocatingSax {
       m_doc.m_deferredSpans.clear();
     }
     m_stack.push_back(Frame{slot, self, m_scratch.size(), {}, Document::LocNode::kUnknown, defers});
+    if (defers && m_deferral == Deferral::Curves) skimDeferred();
     return true;
+  }
+
+  /// Finds the elements of the deferred array just opened by a quick scan (skimElements)
+  /// and has the lexer go on from its closing bracket; when the scan gives up, the lexer
+  /// reads the array as usual. The values are counted as the lexer would count them.
+  void skimDeferred() {
+    Skim skim;
+    if (!skimElements(m_text, readPos(), m_end, m_stack.size(), skim)) return;
+    if (m_values + skim.values > kMaxValues) return;  // the lexing pass says where
+    Frame& top = m_stack.back();
+    top.container->get_ptr<Json::array_t*>()->reserve(skim.spans.size());
+    m_doc.m_deferredSpans.reserve(skim.spans.size());
+    for (const auto& [begin, end] : skim.spans) {
+      m_doc.m_deferredSpans.push_back(Document::Span{begin, end});
+      insert(nullptr, begin);  // counts the element itself
+    }
+    m_values += skim.values - skim.spans.size();
+    *m_cursor = m_text.data() + skim.close;
+    m_doc.m_skimmed = true;
   }
 
   /// The children's nodes move from the scratch stack into the document's pool, side by side.
@@ -342,7 +491,8 @@ class LocatingSax {
 
   Document& m_doc;
   std::string_view m_text;  ///< the whole file's text (offsets are into it)
-  const char* const* m_cursor;
+  const char** m_cursor;
+  std::size_t m_end;  ///< where the parse stops
   Deferral m_deferral;
   std::size_t m_parseBegin = 0;
   std::vector<Frame> m_stack;
@@ -377,7 +527,29 @@ Document::Document(std::string text, std::string file, Deferral deferral)
     if (m_text[i] == '\n') m_lineStarts.push_back(i + 1);
     if ((static_cast<unsigned char>(m_text[i]) & 0xC0) == 0x80) ++continuation;
   }
-  parse(0, m_text.size(), deferral);
+  try {
+    parse(0, m_text.size(), deferral);
+  } catch (const SceneError&) {
+    if (!m_skimmed) throw;
+    // A skimmed element may hold the file's first error, before the one found: the lexing
+    // pass reports the one the whole parse reports.
+    m_root = Json();
+    m_rootLoc = LocNode{};
+    m_locPool.clear();
+    m_deferredPointer.clear();
+    m_deferredSpans.clear();
+    m_skimmed = false;
+    parse(0, m_text.size(), Deferral::CurvesLexed);
+  }
+}
+
+Document::Document(const Document& source, Deferral deferral) : m_file(source.m_file), m_source(&source.source()) {
+  parse(0, text().size(), deferral);
+}
+
+void Document::confirmSyntax() const {
+  if (!m_skimmed) return;
+  const Document lexed(*this, Deferral::CurvesLexed);  // throws the file's first error, if any
 }
 
 Document::Document(const Document& source, const std::string& arrayPointer, std::size_t index)
@@ -398,11 +570,11 @@ void Document::parse(std::size_t begin, std::size_t end, Deferral deferral) {
   // per 10 bytes) rather than 16 bytes per 2 of its text, 1.7 KB for a 4-point strand.
   const std::size_t room = m_source ? (end - begin) / 8 + 8 : (end - begin) / 2 + 1;
   m_locPool.reserve(std::min(room, kMaxValues));
-  LocatingSax sax(*this, &cursor, deferral);
+  LocatingSax sax(*this, &cursor, end, deferral);
   sax.setParseBegin(begin);
-  nlohmann::ordered_json::sax_parse(CountingIterator(t.data() + begin, &cursor),
-                                    CountingIterator(t.data() + end, &cursor), &sax,
+  nlohmann::ordered_json::sax_parse(CountingIterator(&cursor), CountingIterator(t.data() + end), &sax,
                                     nlohmann::json::input_format_t::json, true, true);
+  m_valueCount = sax.values();
 }
 
 SourceLoc Document::locFromOffset(const std::string& pointer, std::uint32_t offset) const {

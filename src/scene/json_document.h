@@ -24,15 +24,20 @@ std::string escapeToken(std::string_view token);
 
 /// Which arrays a Document leaves unparsed element by element. Loading a scene file of 10^6
 /// strands (3 * 10^7 values) as one DOM with locations peaked at 2.3 GB and took 10.5 s. With
-/// the curves deferred, the parse checks their syntax (every error it reported before, at the
-/// same place) and keeps only where each element's text lies; each element is parsed on its
-/// own when it is read (Document's element constructor), in parallel, and freed after: 0.75 GB
-/// and 7.5 s.
+/// the curves deferred, the parse keeps only where each element's text lies; each element is
+/// parsed on its own when it is read (Document's element constructor), in parallel, and freed
+/// after: 0.8 GB and 7.0 s.
 enum class Deferral {
   None,
   /// The elements of the root object's "curves" array, or of a root array (a bare list of
-  /// curves), when they are objects or arrays.
+  /// curves), when they are objects or arrays. The first pass finds them by a quick scan of
+  /// brackets, strings and comments, which checks their syntax only as each is parsed:
+  /// confirmSyntax() then reports the error the whole parse reports.
   Curves,
+  /// As Curves, but the first pass lexes the elements, so that it reports their syntax
+  /// errors, duplicate keys, nesting and the value limit at the same place as the whole
+  /// parse. (What Curves falls back on; the tests hold the three to the same results.)
+  CurvesLexed,
 };
 
 /// Deferral::Curves, unless an override may reach into the curves: overrides edit the DOM,
@@ -58,6 +63,17 @@ class Document {
     return !m_deferredSpans.empty() && arrayPointer == m_deferredPointer && i < m_deferredSpans.size() &&
            m_deferredSpans[i].begin != LocNode::kUnknown;
   }
+
+  /// Whether the deferred elements were found by the quick scan (Deferral::Curves), which
+  /// leaves their syntax to be checked as each element is parsed.
+  bool skimmed() const { return m_skimmed; }
+  /// The JSON values the parse counted against its limit (those of deferred elements too).
+  std::size_t valueCount() const { return m_valueCount; }
+
+  /// Throws the first syntax error of the file (the whole parse's message and location),
+  /// if a skimmed element holds one; else nothing. A reader that meets any error in a
+  /// skimmed document calls it first: the whole parse would have stopped at that error.
+  void confirmSyntax() const;
 
   const std::string& file() const { return m_file; }
   const Json& root() const { return m_root; }
@@ -95,6 +111,8 @@ class Document {
 
  private:
   friend class LocatingSax;
+  /// The whole text of source parsed again, with `deferral` (confirmSyntax).
+  Document(const Document& source, Deferral deferral);
   SourceLoc locFromOffset(const std::string& pointer, std::uint32_t offset) const;
   /// Whether pointer (of the whole file) is m_root or inside it; `rest` gets the part below m_root.
   bool insideRoot(const std::string& pointer, std::string& rest) const;
@@ -124,6 +142,8 @@ class Document {
   std::string m_rootPointer;  ///< the pointer of m_root in the file (empty but for an element)
   std::string m_deferredPointer;  ///< the array whose elements were deferred
   std::vector<Span> m_deferredSpans;  ///< one per element of that array
+  bool m_skimmed = false;  ///< the spans were found by the quick scan
+  std::size_t m_valueCount = 0;
   /// UTF-8 continuation bytes before offset (for character columns).
   std::size_t continuationBefore(std::size_t offset) const;
 

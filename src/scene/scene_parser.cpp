@@ -567,8 +567,16 @@ SceneDesc parseDocument(const json::Document& doc) {
 SceneDesc parseSceneWith(std::string text, const std::string& path,
                          const std::vector<SceneOverride>& overrides, json::Deferral deferral) {
   json::Document doc(std::move(text), path, deferral);
-  for (const SceneOverride& o : overrides) doc.applyOverride(o);
-  return parseDocument(doc);
+  try {
+    for (const SceneOverride& o : overrides) doc.applyOverride(o);
+    return parseDocument(doc);
+  } catch (...) {
+    // Skimmed curves have their syntax checked only as each is parsed: an error met first
+    // (in another section, or in an earlier curve) gives way to the file's first syntax
+    // error, which the whole parse would have stopped at.
+    doc.confirmSyntax();
+    throw;
+  }
 }
 
 SceneDesc parseScene(std::string text, const std::string& path, const std::vector<SceneOverride>& overrides) {

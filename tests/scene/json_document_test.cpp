@@ -193,31 +193,46 @@ ct::SceneError documentError(const std::string& text, Deferral deferral) {
   return ct::SceneError(ct::SourceLoc{}, "no error");
 }
 
+/// The SceneError a skimmed Document of text gives a reader: its constructor's, or, when an
+/// element of `arrayPointer` fails to parse, confirmSyntax's (as parseScene reports it).
+ct::SceneError skimmedError(const std::string& text, const std::string& arrayPointer = "/curves") {
+  try {
+    const Document doc(text, "doc.json", Deferral::Curves);
+    for (std::size_t i = 0; doc.isDeferred(arrayPointer, i); ++i) {
+      try {
+        const Document element(doc, arrayPointer, i);
+      } catch (const ct::SceneError&) {
+        EXPECT_TRUE(doc.skimmed());
+        doc.confirmSyntax();
+        ADD_FAILURE() << "confirmSyntax found no error for:\n" << text;
+        throw;
+      }
+    }
+  } catch (const ct::SceneError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected a SceneError for:\n" << text;
+  return ct::SceneError(ct::SourceLoc{}, "no error");
+}
+
 }  // namespace
 
-TEST(JsonDocument, DeferredCurvesReadBackAsTheWholeParseHasThem) {
-  // The eager parse is the reference: every value inside every deferred element, parsed on
-  // its own, must equal it and sit at the same line, column and key location, with
-  // multi-byte characters before it on its line and elements spanning lines.
-  const std::string text =
-      "{\"film\": {\"spp\": 2},\n"
-      " \"curves\": [\n"
-      "  {\"name\": \"\xC3\xA9t\xC3\xA9\", \"type\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"radius\": {\"k\": [1, 2]}},\n"
-      "  7, null,\n"
-      "  [1, [2, {\"a\": \"b\\\"}\"}]],\n"
-      "  {\"type\": /* ] } */ \"circle\",\n"
-      "   \"center\": [0, 0, 0]}\n"
-      " ],\n"
-      " \"lights\": [{\"type\": \"point\"}]}";
+namespace {
+
+/// Holds a deferred parse of text to the whole parse: every value inside every deferred
+/// element, parsed on its own, must equal it and sit at the same line, column and key
+/// location. `expectDeferred[i]`: whether element i of /curves is deferred (scalars are kept).
+void expectReadBackAsWhole(const std::string& text, Deferral deferral, const std::vector<bool>& expectDeferred) {
   const Document eager(text, "doc.json");
-  const Document deferred(text, "doc.json", Deferral::Curves);
+  const Document deferred(text, "doc.json", deferral);
+  EXPECT_EQ(deferred.valueCount(), eager.valueCount());
   const Json& curves = eager.root()["curves"];
   ASSERT_EQ(deferred.root()["curves"].size(), curves.size());
+  ASSERT_EQ(expectDeferred.size(), curves.size());
   // Other members are parsed whole, scalar elements are kept, containers deferred.
   EXPECT_EQ(deferred.root()["film"], eager.root()["film"]);
   EXPECT_EQ(deferred.root()["lights"], eager.root()["lights"]);
   EXPECT_FALSE(eager.isDeferred("/curves", 0));
-  const std::vector<bool> expectDeferred = {true, false, false, true, true};
   for (std::size_t i = 0; i < curves.size(); ++i) {
     EXPECT_EQ(deferred.isDeferred("/curves", i), expectDeferred[i]) << i;
     const std::string at = "/curves/" + std::to_string(i);
@@ -246,9 +261,46 @@ TEST(JsonDocument, DeferredCurvesReadBackAsTheWholeParseHasThem) {
     EXPECT_FALSE(element.contains(at + "0"));
     EXPECT_EQ(element.valueLoc("/film/spp").line, 0);
   }
+}
+
+}  // namespace
+
+TEST(JsonDocument, DeferredCurvesReadBackAsTheWholeParseHasThem) {
+  // Multi-byte characters before a value on its line, elements spanning lines, comments
+  // and strings that hold brackets, commas and escaped quotes, within and between elements.
+  const std::string skimmable =
+      "{\"film\": {\"spp\": 2},\n"
+      " \"curves\": [\n"
+      "  {\"name\": \"\xC3\xA9t\xC3\xA9\", \"type\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"radius\": {\"k\": [1, 2]}},\n"
+      "  // ], {\"x\": 1} \"\n"
+      "  [1, [2, {\"a\": \"b\\\"}]\\\\\", \"c:\": [true, false, null, -1.5e3]}]], /* ] } \" */\r\n"
+      "\t{\"type\": /* ] } */ \"circle\",\n"
+      "   \"center\": [0, 0, 0], \"e\": {}, \"f\": [], \"g\": [[]]} , {}\n"
+      " ],\n"
+      " \"lights\": [{\"type\": \"point\"}]}";
+  // Scalar elements are kept in the DOM: the quick scan gives the array to the lexer.
+  const std::string withScalars =
+      "{\"film\": {\"spp\": 2},\n"
+      " \"curves\": [\n"
+      "  {\"name\": \"\xC3\xA9t\xC3\xA9\", \"type\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"radius\": {\"k\": [1, 2]}},\n"
+      "  7, null,\n"
+      "  [1, [2, {\"a\": \"b\\\"}\"}]],\n"
+      "  {\"type\": /* ] } */ \"circle\",\n"
+      "   \"center\": [0, 0, 0]}\n"
+      " ],\n"
+      " \"lights\": [{\"type\": \"point\"}]}";
+  for (const Deferral deferral : {Deferral::Curves, Deferral::CurvesLexed}) {
+    SCOPED_TRACE(deferral == Deferral::Curves ? "skimmed" : "lexed");
+    expectReadBackAsWhole(skimmable, deferral, {true, true, true, true});
+    expectReadBackAsWhole(withScalars, deferral, {true, false, false, true, true});
+  }
+  EXPECT_TRUE(Document(skimmable, "doc.json", Deferral::Curves).skimmed());
+  EXPECT_FALSE(Document(skimmable, "doc.json", Deferral::CurvesLexed).skimmed());
+  EXPECT_FALSE(Document(withScalars, "doc.json", Deferral::Curves).skimmed());
   // Columns count characters: the name's two 2-byte characters come before `type` on its line.
+  const Document deferred(skimmable, "doc.json", Deferral::Curves);
   const Document first(deferred, "/curves", 0);
-  EXPECT_EQ(first.valueLoc("/curves/0/type").column, lineColOf(text, "\"bezier\"").second - 2);
+  EXPECT_EQ(first.valueLoc("/curves/0/type").column, lineColOf(skimmable, "\"bezier\"").second - 2);
 }
 
 TEST(JsonDocument, ARootArrayOfCurvesIsDeferredToo) {
@@ -267,8 +319,9 @@ TEST(JsonDocument, ARootArrayOfCurvesIsDeferredToo) {
 }
 
 TEST(JsonDocument, DeferredElementsReportTheErrorsOfTheWholeParse) {
-  // Syntax, duplicate keys, nesting: found by the first pass, with the whole parse's message
-  // and location, before anything is read from the document.
+  // Syntax, duplicate keys, nesting: the lexing first pass finds them with the whole parse's
+  // message and location, before anything is read from the document; after the quick scan,
+  // an element that fails to parse has confirmSyntax report the same.
   std::string deep = "{\"curves\": [";
   for (int i = 0; i < 600; ++i) deep += "[";
   const std::vector<std::string> texts = {
@@ -279,17 +332,35 @@ TEST(JsonDocument, DeferredElementsReportTheErrorsOfTheWholeParse) {
       "{\"curves\": [{\"r\": 1e999}]}",
       "{\"curves\": [{\"r\": tru}]}",
       deep,
+      // What the quick scan of the curves does not look at, or gives up on.
+      "{\"curves\": [{\"a\": \"x\\q\"}]}",
+      "{\"curves\": [{\"a\": \"\x01\"}]}",
+      "{\"curves\": [{\"a\": \"\xff\"}]}",
+      "{\"curves\": [{\"a\": \"x",
+      "{\"curves\": [{\"a\": 1} {\"b\": 2}]}",
+      "{\"curves\": [{\"a\": 1},]}",
+      "{\"curves\": [{\"a\": /x 1}]}",
+      "{\"curves\": [{\"a\": 1 /* ]}]}",
+      "{\"curves\": [{\"a\": [1}]]}",
+      "{\"curves\": [{\"a\": 01}]}",
+      std::string("{\"curves\": [{\"a\": 1") + '\0' + "}]}",
+      std::string("{\"curves\": [{\"a\": 1}") + '\0' + "]}",
+      "{\"curves\": [{\"a\": [1 2]}], \"film\": }",
+      "{\"curves\": [{\"a\": 1}], \"film\": }",
+      "{\"curves\": [{\"a\": 1}]} trailing",
+      "{\"curves\": [{}, {\"a\": 1, \"b\": {\"c\": 2}, \"a\": 3}]}",
   };
   for (const std::string& text : texts) {
     const ct::SceneError a = documentError(text, Deferral::None);
-    const ct::SceneError b = documentError(text, Deferral::Curves);
-    EXPECT_EQ(std::string(b.what()), std::string(a.what())) << text.substr(0, 80);
-    EXPECT_EQ(b.loc().path, a.loc().path);
-    EXPECT_GT(b.loc().line, 0) << a.what();
+    for (const ct::SceneError& b : {documentError(text, Deferral::CurvesLexed), skimmedError(text)}) {
+      EXPECT_EQ(std::string(b.what()), std::string(a.what())) << text.substr(0, 80);
+      EXPECT_EQ(b.loc().path, a.loc().path);
+      EXPECT_GT(b.loc().line, 0) << a.what();
+    }
   }
   // The duplicate key's pointer runs through the deferred element.
-  EXPECT_EQ(documentError(texts[3], Deferral::Curves).loc().path, "/curves/0/1/k/2/x");
-  EXPECT_EQ(documentError(texts[1], Deferral::Curves).loc().path, "/curves/1/motion/a");
+  EXPECT_EQ(documentError(texts[3], Deferral::CurvesLexed).loc().path, "/curves/0/1/k/2/x");
+  EXPECT_EQ(documentError(texts[1], Deferral::CurvesLexed).loc().path, "/curves/1/motion/a");
 }
 
 TEST(JsonDocument, OverridesThatReachTheCurvesKeepThemParsedWhole) {
@@ -353,13 +424,25 @@ TEST(JsonDocument, DeferredAndWholeParsesMakeTheSameScenesAndErrors) {
            R"([{"type": "bezier", "points": [[0,0],[1,1]]}, {"type": "bspline", "degree": 1,
                "points": [[0,0],[1,1],[2,0]], "knots": [0, 0, 0.7, 0.6, 1]}])",
            R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]], "file": "x.hair"}]})",
+           // A semantic error met before a syntax error inside a curve: the syntax error wins,
+           // as in the whole parse (another section, an earlier curve, an override).
+           R"({"film": {"spp": -1}, "curves": [{"type": "bezier", "points": [[0,0] [1,1]]}]})",
+           R"({"curves": [{"type": "nope"}, {"type": "bezier", "points": [[0,0],[1,1]], "radius": 1 2}]})",
+           R"({"curves": [{"type": "bezier", "points": [[0,0],[1,1]], "material": "m"}, {"a": 1, "a": 2}]})",
        })
     cases.emplace_back("scene.json", text);
   int errors = 0;
+  int skimmed = 0;
   for (const auto& [path, text] : cases) {
     const std::string whole = parseOutcome(text, path, Deferral::None);
     EXPECT_EQ(parseOutcome(text, path, Deferral::Curves), whole) << path << "\n" << text.substr(0, 200);
+    EXPECT_EQ(parseOutcome(text, path, Deferral::CurvesLexed), whole) << path << "\n" << text.substr(0, 200);
     errors += whole.rfind("error: ", 0) == 0;
+    try {
+      skimmed += Document(text, path, Deferral::Curves).skimmed();
+    } catch (const ct::SceneError&) {
+    }
   }
-  EXPECT_GE(errors, 7);  // the error cases do fail (each in its own way, checked elsewhere)
+  EXPECT_GE(errors, 10);  // the error cases do fail (each in its own way, checked elsewhere)
+  EXPECT_GE(skimmed, 10);
 }
