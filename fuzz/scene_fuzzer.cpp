@@ -73,11 +73,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   });
   ct::fuzz::guarded([&] {
-    const std::string deferred = outcome(text, ct::json::Deferral::Curves);
+    // The curves skimmed, lexed, and parsed with the rest: one outcome.
     const std::string whole = outcome(text, ct::json::Deferral::None);
-    if (deferred != whole)
-      ct::fuzz::bug("a difference between the deferred and the whole parse",
-                    ("deferred:\n" + deferred + "\nwhole:\n" + whole).c_str());
+    for (const ct::json::Deferral d : {ct::json::Deferral::Curves, ct::json::Deferral::CurvesLexed}) {
+      const std::string deferred = outcome(text, d);
+      if (deferred != whole)
+        ct::fuzz::bug(d == ct::json::Deferral::Curves ? "a difference between the skimmed and the whole parse"
+                                                      : "a difference between the lexed deferred and the whole parse",
+                      ("deferred:\n" + deferred + "\nwhole:\n" + whole).c_str());
+    }
   });
   return 0;
 }

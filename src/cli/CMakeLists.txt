@@ -4,6 +4,7 @@ add_executable(curvetrace
   batch_command.cpp
   diff_command.cpp
   frame_sequence.cpp
+  huge_pages.cpp
   import_command.cpp
   output_checks.cpp
   plot_basis_command.cpp

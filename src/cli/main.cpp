@@ -1,6 +1,7 @@
 // curvetrace: ray-traced curves. Subcommands: sample, render, diff, sheet, plot-basis, batch, import.
 
 #include "cli/commands.h"
+#include "cli/huge_pages.h"
 #include "curves/check.h"
 
 #include <CLI/CLI.hpp>
@@ -14,6 +15,7 @@
 #endif
 
 int main(int argc, char** argv) {
+  ct::cli::setCommandLine(argc, argv);
   CLI::App app{"curvetrace: ray-traced curves (Lagrange, Bezier, Hermite, splines, B-splines, ...)"};
   app.set_version_flag("--version", std::string("curvetrace ") + CT_VERSION);
   app.require_subcommand(1);

@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 
 #include "cli/frame_sequence.h"
+#include "cli/huge_pages.h"
 #include "cli/output_checks.h"
 #include "cli/scene_jobs.h"
 
@@ -100,6 +101,11 @@ int runRender(const RenderCliOptions& o) {
   const bool sequence = !o.frames.empty();
   const std::vector<int> frames = sequence ? parseFrameRange(o.frames) : std::vector<int>{};
 
+  {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(o.scene, ec);
+    if (!ec) restartWithHugePages(bytes);  // returns when it does not restart
+  }
   SceneDesc desc = loadScene(o.scene, overrides);
   if (res) {
     desc.film.width = res->first;
@@ -200,7 +206,8 @@ int runRender(const RenderCliOptions& o) {
                   desc.film.height, desc.film.spp, st.threads);
       std::printf("rays         %8.2f M  (%.2f Mrays/s)\n", static_cast<double>(st.rays) * 1e-6,
                   st.mraysPerSecond());
-      std::printf("peak memory  %8.1f MiB\n", peakMemoryMiB());
+      const std::string huge = hugePageNote();
+      std::printf("peak memory  %8.1f MiB%s%s\n", peakMemoryMiB(), huge.empty() ? "" : "  ", huge.c_str());
       for (const std::string& path : written) std::printf("wrote %s%s\n", path.c_str(), st.interrupted ? " (partial)" : "");
       std::fflush(stdout);
     }

@@ -445,6 +445,53 @@ ObjectDesc parseObject(const Node& n, const Context& ctx) {
   return o;
 }
 
+/// Reports curve `i`'s name as a duplicate of curve `first`'s, at its `name` (or at the curve).
+[[noreturn]] void failDuplicateName(const Node& n, std::size_t i, const std::string& name, std::size_t first) {
+  std::optional<json::Document> own;
+  const Node entry = json::element(n, i, own);
+  const Node at = entry.json().contains("name")
+                      ? Node(entry.document(), entry.json()["name"], entry.pointer() + "/name")
+                      : entry;
+  at.fail("duplicate curve name `" + name + "` (also used by " + n.pointer() + "/" + std::to_string(first) + ")");
+}
+
+/// The index i of a name written as curve<i> (the name an unnamed curve i gets), or SIZE_MAX.
+std::size_t defaultNameIndex(const std::string& name) {
+  constexpr std::string_view prefix = "curve";
+  if (name.size() <= prefix.size() || name.size() > prefix.size() + 9 || name.compare(0, prefix.size(), prefix) != 0)
+    return SIZE_MAX;
+  std::size_t index = 0;
+  for (std::size_t k = prefix.size(); k < name.size(); ++k) {
+    const char d = name[k];
+    if (d < '0' || d > '9' || (k == prefix.size() && d == '0' && name.size() > prefix.size() + 1)) return SIZE_MAX;
+    index = index * 10 + static_cast<std::size_t>(d - '0');
+  }
+  return index;
+}
+
+/// Errors in file order, and duplicate names, as a pass over the curves with a map of every
+/// name would report them. Unnamed curves are called curve<i> after their index, so they
+/// cannot clash with one another: only the names written in the file go into the map, and a
+/// written name is also checked against the one unnamed curve it could be. (A map of all 10^6
+/// names cost 0.4 s and 60 MB.)
+void checkCurveNames(const Node& n, const std::vector<CurveDesc>& curves,
+                     const std::vector<std::exception_ptr>& errors) {
+  std::unordered_map<std::string, std::size_t> written;
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    const std::string& name = curves[i].name;
+    const std::size_t index = defaultNameIndex(name);
+    if (index == i) {  // its own default name (given or not): only a written name can clash
+      if (written.empty()) continue;
+      if (const auto it = written.find(name); it != written.end()) failDuplicateName(n, i, name, it->second);
+      continue;
+    }
+    if (const auto it = written.find(name); it != written.end()) failDuplicateName(n, i, name, it->second);
+    if (index < i && curves[index].name == name) failDuplicateName(n, i, name, index);
+    written.emplace(name, i);
+  }
+}
+
 void parseCurves(const Node& n, const Context& ctx, SceneDesc& scene) {
   n.requireArray(0, kMaxCurves);
   const json::MaterialResolver materials = [&ctx](const Node& m) { return ctx.material(m); };
@@ -474,10 +521,15 @@ void parseCurves(const Node& n, const Context& ctx, SceneDesc& scene) {
     }
   });
   const bool anyFileEntry = std::find(fileEntry.begin(), fileEntry.end(), 1) != fileEntry.end();
+  if (!anyFileEntry) {
+    checkCurveNames(n, parsed, errors);
+    scene.curves = std::move(parsed);
+    return;
+  }
   std::unordered_map<std::string, std::size_t> names;
   names.reserve(count);
   std::vector<CurveDesc> curves;
-  if (anyFileEntry) curves.reserve(count);
+  curves.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
     if (errors[i]) std::rethrow_exception(errors[i]);
     if (fileEntry[i]) {  // {"file": ...}: one curve per strand of the file
@@ -493,19 +545,11 @@ void parseCurves(const Node& n, const Context& ctx, SceneDesc& scene) {
     }
     CurveDesc& c = parsed[i];
     auto [it, inserted] = names.emplace(c.name, i);
-    if (!inserted) {
-      std::optional<json::Document> own;
-      const Node entry = json::element(n, i, own);
-      const Node at = entry.json().contains("name")
-                          ? Node(entry.document(), entry.json()["name"], entry.pointer() + "/name")
-                          : entry;
-      at.fail("duplicate curve name `" + c.name + "` (also used by " + n.pointer() + "/" +
-              std::to_string(it->second) + ")");
-    }
-    if (anyFileEntry) curves.push_back(std::move(c));
+    if (!inserted) failDuplicateName(n, i, c.name, it->second);
+    curves.push_back(std::move(c));
   }
   // A scene has one list of curves (its `curves`, or the whole file as a bare array).
-  scene.curves = anyFileEntry ? std::move(curves) : std::move(parsed);
+  scene.curves = std::move(curves);
 }
 
 SceneDesc parseDocument(const json::Document& doc) {

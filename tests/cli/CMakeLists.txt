@@ -28,6 +28,14 @@ ct_add_gtest(import_cli_tests
   LIBS ct_scene)
 add_dependencies(import_cli_tests curvetrace)
 
+# A big scene file: render restarts itself with the heap on huge pages (src/cli/huge_pages.h).
+ct_add_gtest(huge_pages_cli_tests
+  SOURCES
+    huge_pages_cli_test.cpp
+  LIBS ct_image)
+target_include_directories(huge_pages_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)  # its threshold
+add_dependencies(huge_pages_cli_tests curvetrace)
+
 # The bad-input corpus tests/bad_inputs/cases.json, each case through the built executable.
 ct_add_gtest(bad_inputs_tests
   SOURCES

@@ -287,6 +287,42 @@ TEST(SceneErrors, DuplicateCurveNames) {
             std::string::npos);
 }
 
+TEST(SceneErrors, WrittenNamesClashWithTheNamesOfUnnamedCurves) {
+  // An unnamed curve i is called curve<i>: a name written elsewhere can take it, before or after.
+  const std::string curve = R"({"type": "bezier", "points": [[0,0],[1,1]]})";
+  const auto named = [](const std::string& name) {
+    return R"({"type": "bezier", "name": ")" + name + R"(", "points": [[0,0],[1,1]]})";
+  };
+  const auto scene = [](const std::vector<std::string>& curves) {
+    std::string s = "{\"curves\": [";
+    for (std::size_t i = 0; i < curves.size(); ++i) s += (i ? ",\n" : "") + curves[i];
+    return s + "]}";
+  };
+  struct Case {
+    std::vector<std::string> curves;
+    std::string path, detail;
+  };
+  const std::vector<Case> cases = {
+      {{curve, named("curve3"), curve, curve}, "/curves/3", "duplicate curve name `curve3` (also used by /curves/1)"},
+      {{curve, curve, curve, named("curve1")}, "/curves/3/name", "duplicate curve name `curve1` (also used by /curves/1)"},
+      {{named("curve0"), named("curve0")}, "/curves/1/name", "duplicate curve name `curve0` (also used by /curves/0)"},
+      {{curve, named("b"), named("x"), named("b")}, "/curves/3/name", "duplicate curve name `b` (also used by /curves/1)"},
+      {{named("curve2"), curve, named("curve2")}, "/curves/2/name", "duplicate curve name `curve2` (also used by /curves/0)"},
+  };
+  for (const Case& c : cases) {
+    const ct::SceneError e = parseError(scene(c.curves));
+    EXPECT_EQ(e.loc().path, c.path) << c.detail;
+    EXPECT_EQ(e.detail(), c.detail);
+  }
+  // Names that only look like another curve's are names of their own.
+  const ct::SceneDesc ok = ct::parseScene(
+      scene({curve, named("curve01"), named("curve1x"), named("curve"), named("curve3"), curve}), "s.json");
+  ASSERT_EQ(ok.curves.size(), 6u);
+  EXPECT_EQ(ok.curves[0].name, "curve0");
+  EXPECT_EQ(ok.curves[1].name, "curve01");
+  EXPECT_EQ(ok.curves[5].name, "curve5");
+}
+
 TEST(SceneErrors, CameraGeometryChecks) {
   EXPECT_NE(std::string(parseError(R"({"camera": {"eye": [1,2,3], "look_at": [1,2,3]}})").what())
                 .find("/camera/look_at: `look_at` must differ from `eye`"),
