@@ -26,7 +26,7 @@ std::string escapeToken(std::string_view token);
 /// strands (3 * 10^7 values) as one DOM with locations peaked at 2.3 GB and took 10.5 s. With
 /// the curves deferred, the parse keeps only where each element's text lies; each element is
 /// parsed on its own when it is read (Document's element constructor), in parallel, and freed
-/// after: 0.8 GB and 7.0 s.
+/// after: 0.7 GB and 4.7 s.
 enum class Deferral {
   None,
   /// The elements of the root object's "curves" array, or of a root array (a bare list of
