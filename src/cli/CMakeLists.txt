@@ -3,6 +3,7 @@ add_executable(curvetrace
   main.cpp
   batch_command.cpp
   diff_command.cpp
+  fast_exit.cpp
   frame_sequence.cpp
   huge_pages.cpp
   import_command.cpp

@@ -9,18 +9,12 @@
 // itself again with it, before any other work, when the scene file is big; small scenes lose
 // time to 2 MiB pages they barely use and are left as they are.
 
+#include "cli/sanitized.h"
+
 #include <cstdint>
 #include <string>
 
-// A sanitizer's allocator ignores glibc's tunables: no restart there.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define CT_SANITIZED_HEAP 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define CT_SANITIZED_HEAP 1
-#endif
-#endif
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35)) && !defined(CT_SANITIZED_HEAP)
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35)) && !CT_SANITIZED
 #define CT_HUGE_PAGE_RESTART 1
 #else
 #define CT_HUGE_PAGE_RESTART 0

@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 
+#include "cli/fast_exit.h"
 #include "cli/frame_sequence.h"
 #include "cli/huge_pages.h"
 #include "cli/output_checks.h"
@@ -154,7 +155,7 @@ int runRender(const RenderCliOptions& o) {
         std::cerr << "curvetrace: interrupted before rendering frame " << frames[k] << "; earlier frames are complete\n";
       else
         std::cerr << "curvetrace: interrupted before rendering; nothing written\n";
-      return interruptExitStatus();
+      return exitWhenDone(interruptExitStatus());
     }
     // No render whose result could not be written (a load still in progress is not waited for).
     throwIfImageModuleFailed();
@@ -216,10 +217,10 @@ int runRender(const RenderCliOptions& o) {
                 << " tiles; the images written are partial (unrendered pixels are black/transparent)";
       if (sequence && k + 1 < frameCount) std::cerr << "; frames after " << frames[k] << " were not rendered";
       std::cerr << "\n";
-      return interruptExitStatus();
+      return exitWhenDone(interruptExitStatus());
     }
   }
-  return 0;
+  return exitWhenDone(0);  // every image is written and closed
 }
 
 }  // namespace
