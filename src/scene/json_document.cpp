@@ -530,16 +530,10 @@ Document::Document(std::string text, std::string file, Deferral deferral)
   try {
     parse(0, m_text.size(), deferral);
   } catch (const SceneError&) {
-    if (!m_skimmed) throw;
-    // A skimmed element may hold the file's first error, before the one found: the lexing
-    // pass reports the one the whole parse reports.
-    m_root = Json();
-    m_rootLoc = LocNode{};
-    m_locPool.clear();
-    m_deferredPointer.clear();
-    m_deferredSpans.clear();
-    m_skimmed = false;
-    parse(0, m_text.size(), Deferral::CurvesLexed);
+    // A skimmed element may hold the file's first error, before the one found (which the
+    // lexing pass then meets too).
+    confirmSyntax();
+    throw;
   }
 }
 
