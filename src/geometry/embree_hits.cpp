@@ -172,7 +172,7 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
       return;
     }
     case GeomKind::AuxSpheres:
-      fillAuxSphereHit(m_aux[prim], x, dn, ngEmbree, hit);
+      fillAuxSphereHit(m_aux, prim, x, dn, ngEmbree, hit);
       return;
     case GeomKind::OverlayLines:
     case GeomKind::OverlayCones: {
@@ -222,19 +222,23 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
   }
 }
 
-void EmbreeTraceableScene::fillAuxSphereHit(const AuxSphere& s, const Vec3& x, const Vec3& d, const Vec3& ng,
-                                            SurfaceHit& hit) {
-  const Vec3 n = safeNormalize(x - s.center, ng);
-  const Vec3 tangent =
-      s.tangent == Vec3(0.0) ? anyPerpendicular(n) : perpendicularPart(s.tangent, n, anyPerpendicular(n));
-  setFrame(hit, s.center + s.radius * n, n, n, tangent);
+void EmbreeTraceableScene::fillAuxSphereHit(const AuxSphereSet& set, std::uint32_t k, const Vec3& x,
+                                            const Vec3& d, const Vec3& ng, SurfaceHit& hit) {
+  const AuxSphere& s = set.records[k];
+  const glm::vec4 v = set.vertices[k];
+  const Vec3 center(v);
+  const double radius = v.w;
+  const Vec3 n = safeNormalize(x - center, ng);
+  const Vec3 axis(s.tangent);
+  const Vec3 tangent = axis == Vec3(0.0) ? anyPerpendicular(n) : perpendicularPart(axis, n, anyPerpendicular(n));
+  setFrame(hit, center + radius * n, n, n, tangent);
   hit.kind = s.overlay ? SurfaceHit::Kind::Overlay : SurfaceHit::Kind::Curve;
   hit.curveIndex = s.curveIndex;
   hit.curveParam = s.param;
   hit.material = s.material;
-  hit.radius = static_cast<float>(s.radius);
+  hit.radius = v.w;
   // Caps continue the tube's across coordinate over the rim.
-  if (!s.overlay && s.tangent != Vec3(0.0)) hit.across = static_cast<float>(acrossOf(n, s.tangent, d));
+  if (!s.overlay && axis != Vec3(0.0)) hit.across = static_cast<float>(acrossOf(n, axis, d));
 }
 
 void EmbreeTraceableScene::fillLineHit(const LineRecord& rec, const Vec3& pa, const Vec3& pb, double ra,

@@ -35,7 +35,7 @@ void EmbreeTraceableScene::gatherMotionInstances(const SceneDesc& desc) {
   for (const LineSet* set : {&m_lines, &m_cones}) {
     for (const LineRecord& r : set->records) drawsOverlay[r.curveIndex] = 1;
   }
-  for (const AuxSphere& a : m_aux) {
+  for (const AuxSphere& a : m_aux.records) {
     if (a.overlay) drawsOverlay[a.curveIndex] = 1;
   }
   // Members per motion, motions in order of their first curve (deterministic numbering).
@@ -65,11 +65,10 @@ void EmbreeTraceableScene::gatherMotionInstances(const SceneDesc& desc) {
   if (m_instances.empty()) return;
   m_errors.throwIfError("creating the motion instance scenes");
   // Their caps and joints go with them, in order.
-  moveAuxSpheresOut([&](std::uint32_t c) -> AuxSink {
+  moveAuxSpheresOut([&](std::uint32_t c) -> AuxSphereSet* {
     const std::int32_t instance = m_curveInfo[c].instance;
-    if (instance < 0) return {};
-    MotionInstance& mi = *m_instances[static_cast<std::size_t>(instance)];
-    return {&mi.aux, &mi.auxVertices};
+    if (instance < 0) return nullptr;
+    return &m_instances[static_cast<std::size_t>(instance)]->aux;
   });
 }
 
@@ -82,8 +81,8 @@ void EmbreeTraceableScene::commitMotionInstanceParts(const SceneDesc& desc) {
   }
   for (std::size_t j = 0; j < m_instances.size(); ++j) {
     MotionInstance& mi = *m_instances[j];
-    extendBySpheres(boxes[j], mi.auxVertices);
-    if (!mi.aux.empty()) attachAuxSpheres(mi.auxVertices, mi.aux, static_cast<std::int32_t>(j));
+    extendBySpheres(boxes[j], mi.aux.vertices);
+    if (!mi.aux.empty()) attachAuxSpheres(mi.aux, static_cast<std::int32_t>(j));
     // One motion for the whole group, its steps chosen for the group's size.
     mi.poses = posesFor(*mi.motion, shutter, boxes[j]);
   }
@@ -132,7 +131,7 @@ void EmbreeTraceableScene::fillInstanceHit(const Ray& ray, const RTCRayHit& rh, 
     fillCurveHit(group.drawn, group.curveOf[prim], prim, rh.hit.u, x, dn, ng, hit);
   } else {
     CT_CHECK(g.kind == GeomKind::AuxSpheres);
-    fillAuxSphereHit(mi.aux[prim], x, dn, ng, hit);
+    fillAuxSphereHit(mi.aux, prim, x, dn, ng, hit);
   }
   // Back to the world: points and tangents by the pose, normals by its inverse transpose
   // (the interpolated matrix of a turning motion is not quite a rotation).

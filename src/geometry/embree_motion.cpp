@@ -51,16 +51,13 @@ std::vector<glm::vec4> moveAll(const Affine& a, const std::vector<glm::vec4>& v,
 
 }  // namespace
 
-void EmbreeTraceableScene::moveAuxSpheresOut(const std::function<AuxSink(std::uint32_t curve)>& sinkOf) {
-  std::vector<AuxSphere> keep;
-  std::vector<glm::vec4> keepVertices;
+void EmbreeTraceableScene::moveAuxSpheresOut(const std::function<AuxSphereSet*(std::uint32_t curve)>& sinkOf) {
+  AuxSphereSet keep;
   for (std::size_t k = 0; k < m_aux.size(); ++k) {
-    const AuxSink sink = sinkOf(m_aux[k].curveIndex);
-    (sink.spheres ? *sink.spheres : keep).push_back(m_aux[k]);
-    (sink.spheres ? *sink.vertices : keepVertices).push_back(m_auxVertices[k]);
+    AuxSphereSet* sink = sinkOf(m_aux.records[k].curveIndex);
+    (sink ? *sink : keep).push_back(m_aux.vertices[k], m_aux.records[k]);
   }
   m_aux = std::move(keep);
-  m_auxVertices = std::move(keepVertices);
 }
 
 void EmbreeTraceableScene::extendBySpheres(Aabb& box, const std::vector<glm::vec4>& v) {
@@ -120,11 +117,11 @@ void EmbreeTraceableScene::splitMovingGeometry(const SceneDesc& desc) {
   // Caps, joints and overlay points: one part per moving curve, static ones keep their order.
   {
     std::map<std::uint32_t, MovingPart*> parts;
-    moveAuxSpheresOut([&](std::uint32_t c) -> AuxSink {
-      if (!curveMoves(c)) return {};
+    moveAuxSpheresOut([&](std::uint32_t c) -> AuxSphereSet* {
+      if (!curveMoves(c)) return nullptr;
       MovingPart*& p = parts[c];
       if (!p) p = &newPart(GeomKind::AuxSpheres, false, c);
-      return {&p->aux, &p->vertices};
+      return &p->aux;
     });
   }
 
@@ -220,6 +217,7 @@ void EmbreeTraceableScene::splitMovingGeometry(const SceneDesc& desc) {
     for (std::size_t pi : partIndices) {
       const MovingPart& p = *m_moving[pi];
       extendBySpheres(box, p.vertices);
+      extendBySpheres(box, p.aux.vertices);
       extendBySpheres(box, p.lines.vertices);
       extendBySpheres(box, p.mesh.vertices);
     }
@@ -243,6 +241,9 @@ void EmbreeTraceableScene::splitMovingGeometry(const SceneDesc& desc) {
             break;
           case GeomKind::Mesh:
             p.stepVertices.push_back(moveAll(a, p.mesh.vertices, true));
+            break;
+          case GeomKind::AuxSpheres:
+            p.stepVertices.push_back(moveAll(a, p.aux.vertices, true));
             break;
           default:
             p.stepVertices.push_back(moveAll(a, p.vertices, true));
@@ -347,7 +348,8 @@ void EmbreeTraceableScene::movingAuxFilter(const RTCFilterFunctionNArguments* ar
   const unsigned n = args->N;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
-    const AuxSphere& s = part->aux[RTCHitN_primID(args->hit, n, i)];
+    const std::uint32_t k = RTCHitN_primID(args->hit, n, i);
+    const AuxSphere& s = part->aux.records[k];
     if (s.facing == 0) continue;
     const Affine a = part->at(RTCRayN_time(args->ray, n, i));
     const Vec3 o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i),
@@ -356,7 +358,7 @@ void EmbreeTraceableScene::movingAuxFilter(const RTCFilterFunctionNArguments* ar
                  RTCRayN_dir_z(args->ray, n, i));
     const Vec3 x = o + static_cast<double>(RTCRayN_tfar(args->ray, n, i)) * d;
     // As auxSphereFilter: only the outer half of an end cap is a surface.
-    if (glm::dot(x - a.applyPoint(s.center), a.applyVector(s.axis())) < 0.0) args->valid[i] = 0;
+    if (glm::dot(x - a.applyPoint(Vec3(part->aux.vertices[k])), a.applyVector(s.axis())) < 0.0) args->valid[i] = 0;
   }
 }
 
@@ -390,19 +392,20 @@ void EmbreeTraceableScene::fillMovingHit(const Ray& ray, const RTCRayHit& rh, co
       return;
     }
     case GeomKind::AuxSpheres: {
-      const AuxSphere& s = p.aux[prim];
-      const Vec3 center = a.applyPoint(s.center);
-      const Vec3 tangent0 = safeNormalize(a.applyVector(s.tangent), Vec3(0.0));
+      const AuxSphere& s = p.aux.records[prim];
+      const glm::vec4 v = p.aux.vertices[prim];
+      const Vec3 center = a.applyPoint(Vec3(v));
+      const Vec3 tangent0 = safeNormalize(a.applyVector(Vec3(s.tangent)), Vec3(0.0));
       const Vec3 n = safeNormalize(x - center, ng);
       const Vec3 tangent = tangent0 == Vec3(0.0)
                                ? anyPerpendicular(n)
                                : perpendicularPart(tangent0, n, anyPerpendicular(n));
-      setFrame(hit, center + s.radius * n, n, n, tangent);
+      setFrame(hit, center + static_cast<double>(v.w) * n, n, n, tangent);
       hit.kind = s.overlay ? SurfaceHit::Kind::Overlay : SurfaceHit::Kind::Curve;
       hit.curveIndex = s.curveIndex;
       hit.curveParam = s.param;
       hit.material = s.material;
-      hit.radius = static_cast<float>(s.radius);
+      hit.radius = v.w;
       if (!s.overlay && tangent0 != Vec3(0.0))
         hit.across = static_cast<float>(acrossOf(n, tangent0, d));
       return;

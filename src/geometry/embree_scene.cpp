@@ -202,9 +202,8 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
       for (const std::vector<glm::vec4>& v : *steps) m_stats.bytes += v.size() * sizeof(glm::vec4);
     }
   }
-  m_stats.bytes += m_auxVertices.size() * sizeof(glm::vec4) + m_aux.size() * sizeof(AuxSphere);
-  for (const auto& mi : m_instances)
-    m_stats.bytes += mi->auxVertices.size() * sizeof(glm::vec4) + mi->aux.size() * sizeof(AuxSphere);
+  for (const AuxSphereSet* set : {&m_aux}) m_stats.bytes += set->size() * (sizeof(glm::vec4) + sizeof(AuxSphere));
+  for (const auto& mi : m_instances) m_stats.bytes += mi->aux.size() * (sizeof(glm::vec4) + sizeof(AuxSphere));
   for (const LineSet* s : {&m_lines, &m_cones}) {
     m_stats.bytes += s->vertices.size() * sizeof(glm::vec4) + s->indices.size() * sizeof(std::uint32_t) +
                      s->flags.size() + s->records.size() * sizeof(LineRecord);
@@ -322,7 +321,7 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
       const bool chords = at.chords > 0;
       at.sphere = static_cast<std::uint32_t>(block.spheres.size());
       forEachCurveSphere(b, desc.curves[i], static_cast<std::uint32_t>(i),
-                         [&](const AuxSphere& a) { block.spheres.push_back(a); });
+                         [&](const glm::vec4& v, const AuxSphere& a) { block.spheres.push_back(v, a); });
       at.spheres = static_cast<std::uint32_t>(block.spheres.size()) - at.sphere;
       if (traced.segmentCount() == 0) continue;
       const int rate = traced.style != CurveStyle::Flat ? 0
@@ -358,7 +357,8 @@ void EmbreeTraceableScene::lowerCurves(const SceneDesc& desc, const GeometryOpti
       part.flags.shrink_to_fit();
       part.segmentRange.shrink_to_fit();
     }
-    block.spheres.shrink_to_fit();
+    block.spheres.vertices.shrink_to_fit();
+    block.spheres.records.shrink_to_fit();
   });
   // Chords trace faster but cost memory and build time per chord, so like pieces they are
   // used only when the render's rays pay for them: all of them or none (sums of integers,
@@ -410,14 +410,12 @@ void EmbreeTraceableScene::forEachCurveSphere(const CurveBuffers& b, const Curve
   auto add = [&](const SegmentPoint& s, int facing, const Vec3& tangent, double param) {
     if (!(s.r > 0.0)) return;
     AuxSphere a;
-    a.center = s.p;
-    a.radius = s.r;
     a.facing = static_cast<std::int8_t>(facing);
-    a.tangent = tangent;
+    a.tangent = glm::vec3(tangent);
     a.curveIndex = index;
     a.param = param;
     a.material = cd.material;
-    emit(a);
+    emit(xyzr(s.p, s.r), a);
   };
   // Swept circles end in open rims: hemispheres facing out along the end tangents.
   if (cd.endCaps && !closed) {
@@ -448,7 +446,7 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
       count[i] = m_curveInfo[i].chords ? 0 : staged(i).spheres;
     } else {
       forEachCurveSphere(*m_curves[i], desc.curves[i], static_cast<std::uint32_t>(i),
-                         [&](const AuxSphere&) { ++count[i]; });
+                         [&](const glm::vec4&, const AuxSphere&) { ++count[i]; });
     }
   });
   std::vector<std::size_t> first(n);
@@ -457,24 +455,27 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
     first[i] = total;
     total += count[i];
   }
-  m_aux.resize(total);
-  m_auxVertices.resize(total);
+  m_aux.records.resize(total);
+  m_aux.vertices.resize(total);
   parallelFor(n, [&](std::size_t i) {
     std::size_t at = first[i];
-    auto put = [&](const AuxSphere& a) {
-      m_aux[at] = a;
-      m_auxVertices[at] = xyzr(a.center, a.radius);
+    auto put = [&](const glm::vec4& v, const AuxSphere& a) {
+      m_aux.vertices[at] = v;
+      m_aux.records[at] = a;
       ++at;
     };
     if (const StagedCurve& sc = staged(i); sc.staged) {
       if (m_curveInfo[i].chords) return;  // the chain's own spheres close it
-      const std::vector<AuxSphere>& spheres = m_staged[i / m_blockSize].spheres;
-      for (std::uint32_t k = 0; k < sc.spheres; ++k) put(spheres[sc.sphere + k]);
+      const AuxSphereSet& spheres = m_staged[i / m_blockSize].spheres;
+      for (std::uint32_t k = 0; k < sc.spheres; ++k) put(spheres.vertices[sc.sphere + k], spheres.records[sc.sphere + k]);
     } else {
       forEachCurveSphere(*m_curves[i], desc.curves[i], static_cast<std::uint32_t>(i), put);
     }
   });
-  for (StagedBlock& block : m_staged) block.spheres = std::vector<AuxSphere>();
+  for (StagedBlock& block : m_staged) block.spheres = AuxSphereSet();
+  // The staged copies go back to the system before the merged geometries are allocated
+  // (commitCurveGroups): 10^6 strands peak 100 MiB lower while building, for 15 ms.
+  malloc_trim(0);
 }
 
 void EmbreeTraceableScene::addOverlays(const SceneDesc& desc) {
@@ -485,14 +486,11 @@ void EmbreeTraceableScene::addOverlays(const SceneDesc& desc) {
   }
   auto addSphere = [&](const Vec3& c, double r, std::uint32_t curve, double param, int material) {
     AuxSphere a;
-    a.center = c;
-    a.radius = r;
     a.curveIndex = curve;
     a.param = param;
     a.material = material;
     a.overlay = true;
-    m_aux.push_back(a);
-    m_auxVertices.push_back(xyzr(c, r));
+    m_aux.push_back(xyzr(c, r), a);
   };
   for (const OverlaySphere& s : og.spheres) addSphere(s.center, s.radius, s.curveIndex, s.param, s.material);
   for (const OverlayChain& ch : og.chains) {
@@ -574,11 +572,10 @@ std::uint32_t EmbreeTraceableScene::attach(RTCGeometry g, GeomKind kind, std::ui
   return id;
 }
 
-void EmbreeTraceableScene::attachAuxSpheres(std::vector<glm::vec4>& vertices, std::vector<AuxSphere>& spheres,
-                                            std::int32_t instance) {
+void EmbreeTraceableScene::attachAuxSpheres(AuxSphereSet& spheres, std::int32_t instance) {
   GeometryRef g(rtcNewGeometry(m_device.get(), RTC_GEOMETRY_TYPE_SPHERE_POINT));
-  rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, vertices.data(), 0,
-                             sizeof(glm::vec4), vertices.size());
+  rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, spheres.vertices.data(), 0,
+                             sizeof(glm::vec4), spheres.vertices.size());
   rtcSetGeometryUserData(g.get(), &spheres);
   rtcSetGeometryIntersectFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
   rtcSetGeometryOccludedFilterFunction(g.get(), &EmbreeTraceableScene::auxSphereFilter);
@@ -589,7 +586,7 @@ void EmbreeTraceableScene::commitGeometries() {
   RTCDevice dev = m_device.get();
   constexpr unsigned vec4Size = sizeof(glm::vec4);
   commitCurveGroups();
-  if (!m_aux.empty()) attachAuxSpheres(m_auxVertices, m_aux);
+  if (!m_aux.empty()) attachAuxSpheres(m_aux);
   for (auto [set, type, kind] : {std::tuple{&m_lines, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE, GeomKind::OverlayLines},
                                  std::tuple{&m_cones, RTC_GEOMETRY_TYPE_CONE_LINEAR_CURVE, GeomKind::OverlayCones}}) {
     if (set->indices.empty()) continue;
@@ -854,17 +851,18 @@ void EmbreeTraceableScene::makeChords(CurveGroup& group) {
 void EmbreeTraceableScene::auxSphereFilter(const RTCFilterFunctionNArguments* args) {
   // In a motion instance's scene Embree passes the ray in that scene's (local) frame, the
   // frame of the spheres.
-  const auto& spheres = *static_cast<const std::vector<AuxSphere>*>(args->geometryUserPtr);
+  const auto& spheres = *static_cast<const AuxSphereSet*>(args->geometryUserPtr);
   const unsigned n = args->N;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
-    const AuxSphere& s = spheres[RTCHitN_primID(args->hit, n, i)];
+    const std::uint32_t k = RTCHitN_primID(args->hit, n, i);
+    const AuxSphere& s = spheres.records[k];
     if (s.facing == 0) continue;
     const Vec3 o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i));
     const Vec3 d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
     const Vec3 x = o + static_cast<double>(RTCRayN_tfar(args->ray, n, i)) * d;
     // End caps are hemispheres: the half inside the tube is not a surface.
-    if (glm::dot(x - s.center, s.axis()) < 0.0) args->valid[i] = 0;
+    if (glm::dot(x - Vec3(spheres.vertices[k]), s.axis()) < 0.0) args->valid[i] = 0;
   }
 }
 

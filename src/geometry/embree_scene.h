@@ -16,6 +16,7 @@
 #include "geometry/embree_handles.h"
 #include "geometry/traceable_scene.h"
 
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <array>
@@ -66,19 +67,30 @@ class EmbreeTraceableScene final : public TraceableScene {
     std::int32_t instance = -1;  ///< index into m_instances when it moves with others, else -1
     bool chords = false;  ///< traced as round linear chords (chords.h); then it has no aux spheres
   };
-  /// A sphere belonging to a curve: end cap (a hemisphere facing axis()), kink
-  /// joint or overlay point (full spheres, axis() = 0). Two per strand: the fields are
-  /// packed (80 bytes; a separate axis vector made it 112, 64 MB more for 10^6 strands).
+  /// A sphere belonging to a curve: end cap (a hemisphere facing axis()), kink joint or
+  /// overlay point (full spheres, axis() = 0). Its centre and radius are the float vertex
+  /// Embree intersects (AuxSphereSet), which the hit is reconstructed around; the rest is
+  /// packed into 32 bytes, since a strand has two (80 bytes with the centre, radius and
+  /// tangent in double: 96 MB more for 10^6 strands, held twice while building).
   struct AuxSphere {
-    Vec3 center{0.0};
-    double radius = 0.0;
-    Vec3 tangent{0.0};  ///< unit curve tangent for caps and joints
-    double param = 0.0;
+    glm::vec3 tangent{0.0f};  ///< unit curve tangent for caps and joints
     std::uint32_t curveIndex = 0;
-    int material = 0;
+    double param = 0.0;
+    std::int32_t material = 0;
     std::int8_t facing = 0;  ///< caps: -1 (start, facing back along the tangent) or +1 (end); else 0
     bool overlay = false;
-    Vec3 axis() const { return static_cast<double>(facing) * tangent; }
+    Vec3 axis() const { return static_cast<double>(facing) * Vec3(tangent); }
+  };
+  /// Spheres as Embree draws them (x, y, z, radius) and their AuxSphere records, index by index.
+  struct AuxSphereSet {
+    std::vector<glm::vec4> vertices;
+    std::vector<AuxSphere> records;
+    std::size_t size() const { return records.size(); }
+    bool empty() const { return records.empty(); }
+    void push_back(const glm::vec4& vertex, const AuxSphere& record) {
+      vertices.push_back(vertex);
+      records.push_back(record);
+    }
   };
   /// Static curves of one Embree curve type, drawn as one geometry: one geometry for
   /// 10^5 strands builds and traces 1.2-1.7x faster than 10^5 geometries (docs/performance.md).
@@ -135,9 +147,8 @@ class EmbreeTraceableScene final : public TraceableScene {
   /// Commits g and attaches it to the top-level scene, or to motion instance `instance`'s.
   std::uint32_t attach(RTCGeometry g, GeomKind kind, std::uint32_t index, std::int32_t instance = -1);
   /// The sphere geometry of end caps, joints and overlay points, with the cap filter.
-  void attachAuxSpheres(std::vector<glm::vec4>& vertices, std::vector<AuxSphere>& spheres,
-                        std::int32_t instance = -1);
-  /// Keeps the outer half of end caps only; the geometry's user data is its std::vector<AuxSphere>.
+  void attachAuxSpheres(AuxSphereSet& spheres, std::int32_t instance = -1);
+  /// Keeps the outer half of end caps only; the geometry's user data is its AuxSphereSet.
   static void auxSphereFilter(const RTCFilterFunctionNArguments* args);
 
   // Motion blur (embree_motion.cpp): the geometry of curves and objects with a motion is
@@ -149,7 +160,7 @@ class EmbreeTraceableScene final : public TraceableScene {
     GeomKind kind = GeomKind::Curve;
     std::uint32_t owner = 0;            ///< curve index (Curve, AuxSpheres, Overlay*) or object index
     std::vector<Affine> poses;          ///< K = poses.size() >= 1
-    std::vector<AuxSphere> aux;         ///< AuxSpheres
+    AuxSphereSet aux;                   ///< AuxSpheres (rest pose)
     LineSet lines;                      ///< OverlayLines, OverlayCones
     std::vector<glm::vec4> vertices;    ///< ObjectSpheres (xyzr), Quads (xyz)
     std::vector<std::array<std::uint32_t, 4>> quads;
@@ -163,13 +174,8 @@ class EmbreeTraceableScene final : public TraceableScene {
   /// The interpolated pose at ray time `time` in [0, 1] of K poses at evenly spaced times,
   /// as Embree interpolates time steps (vertex buffers or instance matrices) linearly.
   static Affine interpolatePoses(const std::vector<Affine>& poses, float time);
-  /// Where moveAuxSpheresOut puts a curve's spheres; null: they stay in m_aux.
-  struct AuxSink {
-    std::vector<AuxSphere>* spheres = nullptr;
-    std::vector<glm::vec4>* vertices = nullptr;
-  };
-  /// Moves the spheres of m_aux (and their vertices) whose curve has a sink there, in order.
-  void moveAuxSpheresOut(const std::function<AuxSink(std::uint32_t curve)>& sinkOf);
+  /// Moves the spheres of m_aux whose curve has a set to go to (sinkOf: null to stay), in order.
+  void moveAuxSpheresOut(const std::function<AuxSphereSet*(std::uint32_t curve)>& sinkOf);
   /// Extends box by the spheres (x, y, z, radius w) of v.
   static void extendBySpheres(Aabb& box, const std::vector<glm::vec4>& v);
   /// The poses at the time steps chooseTimeSteps picks for what `localBox` holds.
@@ -190,8 +196,7 @@ class EmbreeTraceableScene final : public TraceableScene {
   struct MotionInstance {
     SceneRef scene;                       ///< the member curves in the motion's local frame
     std::vector<GeomInfo> geoms;          ///< indexed by geomID within `scene`
-    std::vector<AuxSphere> aux;           ///< the members' end caps and kink joints
-    std::vector<glm::vec4> auxVertices;
+    AuxSphereSet aux;                     ///< the members' end caps and kink joints
     const MotionPath* motion = nullptr;   ///< the members' shared motion; the SceneDesc's, read only while building
     std::vector<Affine> poses;            ///< K >= 1 transforms, as MovingPart::poses
   };
@@ -208,8 +213,10 @@ class EmbreeTraceableScene final : public TraceableScene {
   void fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim, double u, const Vec3& x,
                     const Vec3& d, const Vec3& ng, SurfaceHit& hit,
                     const std::array<glm::dvec4, 4>* chordPiece = nullptr) const;
+  /// Sphere k of `set` hit at x (in the set's frame).
+  static void fillAuxSphereHit(const AuxSphereSet& set, std::uint32_t k, const Vec3& x, const Vec3& d,
+                               const Vec3& ng, SurfaceHit& hit);
   /// An overlay line or cone from pa to pb (radii ra, rb; world space) hit at x, local u.
-  static void fillAuxSphereHit(const AuxSphere& s, const Vec3& x, const Vec3& d, const Vec3& ng, SurfaceHit& hit);
   static void fillLineHit(const LineRecord& rec, const Vec3& pa, const Vec3& pb, double ra, double rb,
                           double u, const Vec3& x, const Vec3& d, const Vec3& ng, SurfaceHit& hit);
 
@@ -254,21 +261,20 @@ class EmbreeTraceableScene final : public TraceableScene {
   struct StagedBlock {
     std::vector<StagedPart> parts;    ///< one per curve type met in the block
     std::vector<StagedCurve> curves;  ///< one per curve of the block, in order
-    std::vector<AuxSphere> spheres;   ///< the staged curves' caps and joints, in curve order
+    AuxSphereSet spheres;             ///< the staged curves' caps and joints, in curve order
   };
   std::size_t m_blockSize = 1;
   std::vector<StagedBlock> m_staged;
   const StagedCurve& staged(std::size_t i) const {
     return m_staged[i / m_blockSize].curves[i % m_blockSize];
   }
-  /// emit(AuxSphere) for each end cap and kink joint of curve `index`, lowered as b.
+  /// emit(vertex, AuxSphere) for each end cap and kink joint of curve `index`, lowered as b.
   template <class Emit>
   static void forEachCurveSphere(const CurveBuffers& b, const CurveDesc& cd, std::uint32_t index, Emit&& emit);
   std::vector<CurveInfo> m_curveInfo;
   std::vector<CurveGroup> m_groups;
   std::size_t m_movingCurveCount = 0;
-  std::vector<glm::vec4> m_auxVertices;
-  std::vector<AuxSphere> m_aux;
+  AuxSphereSet m_aux;
   LineSet m_lines;  ///< round linear: control polygons, arrow shafts
   LineSet m_cones;  ///< cone linear: arrow heads
   std::vector<glm::vec4> m_sphereVertices;

@@ -300,8 +300,9 @@ TEST(MotionBlur, EveryCurveShapeHitsLikeTheStaticCurveShifted) {
       }
       const auto a = test::build(fixed), b = test::build(moving);
       EXPECT_EQ(motionInstances(*b), shared ? 1u : 0u);
-      int hits = 0;
-      for (double px = -0.887; px <= 0.9; px += 0.15) {
+      int hits = 0, beyondEnds = 0;
+      // x from -1.187 to 1.063: past both ends too, where round tubes are closed by their caps.
+      for (double px = -1.187; px <= 1.2; px += 0.15) {
         for (double py = -0.487; py <= 0.5; py += 0.05) {  // off the exact tangencies of the grid
           const double t = 0.3 + 0.5 * std::abs(px);
           Ray r0;
@@ -325,9 +326,13 @@ TEST(MotionBlur, EveryCurveShapeHitsLikeTheStaticCurveShifted) {
           EXPECT_NEAR(glm::dot(Vec3(h1.geometricNormal), Vec3(h0.geometricNormal)), 1.0, 1e-4);
           EXPECT_LT(glm::length(Vec3(h1.position) - (Vec3(h0.position) + t * shift)), 1e-4);
           EXPECT_EQ(h1.curveIndex, 0u);
+          if (std::abs(h0.position.x) > 1.0 + 1e-3) ++beyondEnds;
         }
       }
       EXPECT_GT(hits, 20) << "shape " << static_cast<int>(sh.shape) << " shared " << shared;
+      if (sh.shape == CurveDesc::Shape::Round || sh.shape == CurveDesc::Shape::Polyline) {
+        EXPECT_GE(beyondEnds, 4) << "shape " << static_cast<int>(sh.shape) << " shared " << shared;
+      }
     }
   }
 }

@@ -150,7 +150,8 @@ TEST(RenderImage, FurnaceWhiteDiffuseUnderWhiteSkyIsOne) {
 TEST(RenderImage, FurnaceUnderAConstantEnvironmentMapIsOne) {
   // The same furnace with the uniform white world given as a lat-long image: checks
   // reading the map, its importance sampling and the MIS weights against BSDF sampling.
-  const std::filesystem::path dir = std::filesystem::path(CT_BINARY_DIR) / "render-test-out";
+  // A folder of its own: other tests clear theirs while this one runs (ctest -j).
+  const std::filesystem::path dir = std::filesystem::path(CT_BINARY_DIR) / "render-test-out" / "furnace";
   std::filesystem::create_directories(dir);
   Image env;
   env.width = 16;
@@ -368,7 +369,7 @@ TEST(RenderOutput, ExrCarriesMetadataAndAovLayers) {
   addCurve(s, straightLineX(3.0), 0.3);
   const auto traceable = test::build(s);
   const RenderResult res = renderScene(s, *traceable);
-  const std::filesystem::path dir = std::filesystem::path(CT_BINARY_DIR) / "render-test-out";
+  const std::filesystem::path dir = std::filesystem::path(CT_BINARY_DIR) / "render-test-out" / "metadata";
   const std::string exr = (dir / "meta.exr").string();
   const std::string png = (dir / "sub" / "meta.png").string();
   std::filesystem::remove_all(dir);
