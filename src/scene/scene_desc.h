@@ -131,35 +131,37 @@ struct MaterialDesc {
 
 /// Radius along a curve: constant, linear taper in t from r0 to r1, or one per control point.
 struct RadiusSpec {
-  enum class Kind { Constant, Taper, PerPoint } kind = Kind::Constant;
+  enum class Kind : std::uint8_t { Constant, Taper, PerPoint } kind = Kind::Constant;
   std::vector<double> values{0.02};
 };
 
 /// The extra geometry drawn with a curve for teaching: control points as
 /// spheres, the control polygon as thin tubes, velocity arrows s(t) at given t.
 struct OverlayDesc {
-  bool enabled = false;
-  bool points = true;
-  bool polygon = true;
   std::vector<double> velocityAt;  ///< parameters at which to draw s(t)
   double pointRadius = 0.0;   ///< 0 = 2.5 x curve radius
   double lineRadius = 0.0;    ///< 0 = 0.4 x curve radius
   double arrowScale = 0.25;   ///< arrow length = arrowScale * |s(t)|
   int material = -1;          ///< -1 = built-in overlay material
+  bool enabled = false;
+  bool points = true;
+  bool polygon = true;
 };
 
+/// One curve of the scene. Hair scenes hold millions, so the members are ordered to leave
+/// no padding (256 bytes; 280 before).
 struct CurveDesc {
   std::string name;
   std::unique_ptr<Curve> curve;
-  enum class Shape { Round, Flat, Ribbon, Polyline } shape = Shape::Round;
-  enum class PolylineStyle { Round, Cone, Flat } polylineStyle = PolylineStyle::Round;
-  RadiusSpec radius;
-  bool endCaps = true;       ///< round tubes: spheres closing the ends
-  Vec3 ribbonUp{0.0};        ///< ribbon: zero = rotation-minimising frame
-  int material = 0;          ///< index into SceneDesc::materials
-  double tolerance = 0.0;    ///< Bezier conversion tolerance; 0 = default
-  OverlayDesc overlay;
   std::shared_ptr<const MotionPath> motion;  ///< null = static; else the points are local to the moving frame
+  RadiusSpec radius;
+  Vec3 ribbonUp{0.0};        ///< ribbon: zero = rotation-minimising frame
+  double tolerance = 0.0;    ///< Bezier conversion tolerance; 0 = default
+  int material = 0;          ///< index into SceneDesc::materials
+  enum class Shape : std::uint8_t { Round, Flat, Ribbon, Polyline } shape = Shape::Round;
+  enum class PolylineStyle : std::uint8_t { Round, Cone, Flat } polylineStyle = PolylineStyle::Round;
+  bool endCaps = true;       ///< round tubes: spheres closing the ends
+  OverlayDesc overlay;
   SourceLoc loc;
 };
 
