@@ -81,6 +81,7 @@ class EmbreeTraceableScene final : public TraceableScene {
     bool overlay = false;
     Vec3 axis() const { return static_cast<double>(facing) * Vec3(tangent); }
   };
+  static_assert(sizeof(AuxSphere) <= 32, "two per strand: keep the record packed");
   /// Spheres as Embree draws them (x, y, z, radius) and their AuxSphere records, index by index.
   struct AuxSphereSet {
     std::vector<glm::vec4> vertices;

@@ -164,6 +164,7 @@ struct CurveDesc {
   OverlayDesc overlay;
   SourceLoc loc;
 };
+static_assert(sizeof(CurveDesc) <= 256, "one per strand: keep the members free of padding");
 
 struct ObjectDesc {
   enum class Type { Sphere, Quad, Mesh } type = Type::Sphere;
