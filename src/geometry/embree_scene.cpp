@@ -474,7 +474,8 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
   });
   for (StagedBlock& block : m_staged) block.spheres = AuxSphereSet();
   // The staged copies go back to the system before the merged geometries are allocated
-  // (commitCurveGroups): 10^6 strands peak 100 MiB lower while building, for 15 ms.
+  // (commitCurveGroups): 10^6 strands peak 100 MiB lower while building, for 33 ms (5 ms
+  // at 10^5).
   malloc_trim(0);
 }
 
