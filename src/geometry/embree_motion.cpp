@@ -358,7 +358,8 @@ void EmbreeTraceableScene::movingAuxFilter(const RTCFilterFunctionNArguments* ar
                  RTCRayN_dir_z(args->ray, n, i));
     const Vec3 x = o + static_cast<double>(RTCRayN_tfar(args->ray, n, i)) * d;
     // As auxSphereFilter: only the outer half of an end cap is a surface.
-    if (glm::dot(x - a.applyPoint(Vec3(part->aux.vertices[k])), a.applyVector(s.axis())) < 0.0) args->valid[i] = 0;
+    const Vec3 center = a.applyPoint(Vec3(part->aux.vertices[k]));
+    if (glm::dot(x - center, a.applyVector(s.axis())) < 0.0) args->valid[i] = 0;
   }
 }
 

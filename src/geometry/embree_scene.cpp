@@ -202,7 +202,7 @@ EmbreeTraceableScene::EmbreeTraceableScene(const SceneDesc& desc, const Geometry
       for (const std::vector<glm::vec4>& v : *steps) m_stats.bytes += v.size() * sizeof(glm::vec4);
     }
   }
-  for (const AuxSphereSet* set : {&m_aux}) m_stats.bytes += set->size() * (sizeof(glm::vec4) + sizeof(AuxSphere));
+  m_stats.bytes += m_aux.size() * (sizeof(glm::vec4) + sizeof(AuxSphere));
   for (const auto& mi : m_instances) m_stats.bytes += mi->aux.size() * (sizeof(glm::vec4) + sizeof(AuxSphere));
   for (const LineSet* s : {&m_lines, &m_cones}) {
     m_stats.bytes += s->vertices.size() * sizeof(glm::vec4) + s->indices.size() * sizeof(std::uint32_t) +
@@ -467,7 +467,7 @@ void EmbreeTraceableScene::addCurveSpheres(const SceneDesc& desc) {
     if (const StagedCurve& sc = staged(i); sc.staged) {
       if (m_curveInfo[i].chords) return;  // the chain's own spheres close it
       const AuxSphereSet& spheres = m_staged[i / m_blockSize].spheres;
-      for (std::uint32_t k = 0; k < sc.spheres; ++k) put(spheres.vertices[sc.sphere + k], spheres.records[sc.sphere + k]);
+      for (std::uint32_t k = sc.sphere; k < sc.sphere + sc.spheres; ++k) put(spheres.vertices[k], spheres.records[k]);
     } else {
       forEachCurveSphere(*m_curves[i], desc.curves[i], static_cast<std::uint32_t>(i), put);
     }
