@@ -30,7 +30,7 @@ EnvironmentLight::EnvironmentLight(std::vector<glm::vec3> pixels, int width, int
 
 std::unique_ptr<EnvironmentLight> EnvironmentLight::fromDesc(const LightDesc& desc) {
   if (desc.file.empty()) {
-    throw std::runtime_error(desc.loc.file + ": " + desc.loc.path + ": environment light needs a `file`");
+    throw std::runtime_error(desc.loc.file.str() + ": " + desc.loc.path + ": environment light needs a `file`");
   }
   Image image;
   try {

@@ -17,7 +17,7 @@ namespace {
 glm::vec3 power(const LightDesc& d) { return glm::vec3(d.color) * static_cast<float>(d.intensity); }
 
 [[noreturn]] void badLight(const LightDesc& d, const std::string& message) {
-  std::string where = d.loc.file.empty() ? std::string("light") : d.loc.file + ": " + d.loc.path;
+  std::string where = d.loc.file.empty() ? std::string("light") : d.loc.file.str() + ": " + d.loc.path;
   throw std::runtime_error(where + ": " + message);
 }
 

@@ -75,7 +75,7 @@ class Document {
   /// skimmed document calls it first: the whole parse would have stopped at that error.
   void confirmSyntax() const;
 
-  const std::string& file() const { return m_file; }
+  const std::string& file() const { return m_file.str(); }
   const Json& root() const { return m_root; }
 
   /// Whether `pointer` (a pointer of the whole file) names a value of this document.
@@ -136,7 +136,7 @@ class Document {
     std::uint32_t end = LocNode::kUnknown;
   };
 
-  std::string m_file;
+  FileName m_file;  ///< interned: an element's Document copies a pointer
   std::string m_text;
   const Document* m_source = nullptr;  ///< an element's source document (null: this one)
   std::string m_rootPointer;  ///< the pointer of m_root in the file (empty but for an element)

@@ -9,16 +9,38 @@
 
 #include <array>
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ct {
 
+/// A file's name as locations refer to it. Names are interned (kept once, for the life of
+/// the process), so the 10^6 curves of one scene share one copy and copying a location copies
+/// a pointer: a copy each was 32 bytes per curve, and a heap block more for a name longer than
+/// 15 characters (44 MiB at 10^6 curves).
+class FileName {
+ public:
+  FileName() = default;
+  FileName(std::string_view name);  // implicit, as the string it stands for
+  FileName(const std::string& name) : FileName(std::string_view(name)) {}
+  FileName(const char* name) : FileName(std::string_view(name)) {}
+  const std::string& str() const;
+  operator const std::string&() const { return str(); }
+  bool empty() const { return str().empty(); }
+  friend bool operator==(const FileName& a, std::string_view b) { return a.str() == b; }
+  friend std::ostream& operator<<(std::ostream& out, const FileName& f);
+
+ private:
+  const std::string* m_name = nullptr;  ///< null: the empty name
+};
+
 /// Where a value came from: file, JSON pointer and (when known) line and column.
 struct SourceLoc {
-  std::string file;
+  FileName file;
   std::string path;  ///< JSON pointer, e.g. "/curves/3/points"
   int line = 0;
   int column = 0;
@@ -149,7 +171,7 @@ struct OverlayDesc {
 };
 
 /// One curve of the scene. Hair scenes hold millions, so the members are ordered to leave
-/// no padding (256 bytes; 280 before).
+/// no padding, and the location's file name is shared (232 bytes; 280 before).
 struct CurveDesc {
   std::string name;
   std::unique_ptr<Curve> curve;
@@ -164,7 +186,7 @@ struct CurveDesc {
   OverlayDesc overlay;
   SourceLoc loc;
 };
-static_assert(sizeof(CurveDesc) <= 256, "one per strand: keep the members free of padding");
+static_assert(sizeof(CurveDesc) <= 232, "one per strand: keep the members free of padding");
 
 struct ObjectDesc {
   enum class Type { Sphere, Quad, Mesh } type = Type::Sphere;

@@ -29,7 +29,7 @@ namespace ct {
 namespace {
 
 std::string formatError(const SourceLoc& loc, const std::string& message) {
-  std::string s = loc.file.empty() ? std::string("<scene>") : loc.file;
+  std::string s = loc.file.empty() ? std::string("<scene>") : loc.file.str();
   if (loc.line > 0) s += ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column);
   s += ": ";
   if (!loc.path.empty()) s += loc.path + ": ";

@@ -316,7 +316,7 @@ SheetDesc parseSheet(const std::string& text, const std::string& path,
       } catch (const SceneError& e) {
         std::string inner = e.loc().path.empty() ? "" : e.loc().path + ": ";
         if (e.loc().line > 0)
-          inner = e.loc().file + ":" + std::to_string(e.loc().line) + ": " + inner;
+          inner = e.loc().file.str() + ":" + std::to_string(e.loc().line) + ": " + inner;
         c.fail(where + ": the patched scene is invalid: " + inner + e.detail());
       }
       if (overrides.spp > 0) cell.scene.film.spp = overrides.spp;

@@ -227,3 +227,26 @@ TEST(SceneParser, LoadSceneReadsTheFile) {
   EXPECT_EQ(s.curves[0].loc.file, path);
   std::filesystem::remove_all(dir);
 }
+
+TEST(SceneParser, TheCurvesOfAFileShareOneCopyOfItsName) {
+  // A name longer than a string's inline buffer: a copy per curve would be a heap block each.
+  const std::string name = "scenes/a_field_of_strands_with_a_long_name.json";
+  std::string text = R"({"curves": [)";
+  for (int i = 0; i < 300; ++i)
+    text += std::string(i ? "," : "") + R"({"type": "bezier", "points": [[0,0,0],[1,0,0]]})";
+  text += "]}";
+  const ct::SceneDesc s = ct::parseScene(text, name);
+  ASSERT_EQ(s.curves.size(), 300u);
+  for (const ct::CurveDesc& c : s.curves) {
+    EXPECT_EQ(c.loc.file, name);
+    EXPECT_EQ(&c.loc.file.str(), &s.curves[0].loc.file.str());  // the same storage
+  }
+  EXPECT_EQ(s.curves[299].loc.path, "/curves/299");
+  // Names are told apart, and the empty name is empty.
+  const ct::FileName other("other.json"), again(std::string("other.json"));
+  EXPECT_EQ(other, "other.json");
+  EXPECT_EQ(&other.str(), &again.str());
+  EXPECT_NE(&other.str(), &s.curves[0].loc.file.str());
+  EXPECT_TRUE(ct::FileName().empty());
+  EXPECT_EQ(ct::FileName().str(), "");
+}
