@@ -18,9 +18,9 @@
 
 namespace ct {
 
-/// A file's name as locations refer to it. Names are interned (kept once, for the life of
-/// the process, which meets only a few: its scenes, sheets and the files they read), so the 10^6
-/// curves of one scene share one copy and copying a location copies a pointer. A copy each
+/// A file's name as locations refer to it. Names are interned: kept once, for the life of the
+/// process, which meets only a few (its scenes, sheets and the files they read). So the 10^6
+/// curves of one scene share one copy, and copying a location copies a pointer. A copy each
 /// was 32 bytes per curve, and a heap block more for a name longer than 15 characters: 67 MiB
 /// at 10^6 curves under a 43-character path.
 class FileName {
