@@ -75,6 +75,16 @@ Bezier4Eval evalBezier4(const std::array<glm::dvec4, 4>& b, double u) {
   return e;
 }
 
+SegmentPoint segmentPointOf(const Bezier4Eval& e) {
+  SegmentPoint s;
+  s.p = Vec3(e.p);
+  s.d1 = Vec3(e.d1);
+  s.d2 = Vec3(e.d2);
+  s.r = e.p.w;
+  s.dr = e.d1.w;
+  return s;
+}
+
 }  // namespace
 
 std::size_t CurveBuffers::bytes() const {
@@ -118,14 +128,7 @@ SegmentPoint evaluateSegment(const CurveBuffers& b, std::size_t segment, double 
 }
 
 SegmentPoint evaluateBezierSegment(const std::array<glm::dvec4, 4>& bz, double u) {
-  const Bezier4Eval e = evalBezier4(bz, u);
-  SegmentPoint s;
-  s.p = Vec3(e.p);
-  s.d1 = Vec3(e.d1);
-  s.d2 = Vec3(e.d2);
-  s.r = e.p.w;
-  s.dr = e.d1.w;
-  return s;
+  return segmentPointOf(evalBezier4(bz, u));
 }
 
 Vec3 segmentNormal(const CurveBuffers& b, std::size_t segment, double u) {
@@ -143,6 +146,10 @@ double projectOntoSegment(const CurveBuffers& b, std::size_t segment, const Vec3
 }
 
 double projectOntoBezier(const std::array<glm::dvec4, 4>& bz, const Vec3& x, double u0) {
+  return footOnBezier(bz, x, u0).u;
+}
+
+BezierFoot footOnBezier(const std::array<glm::dvec4, 4>& bz, const Vec3& x, double u0) {
   double u = std::clamp(u0, 0.0, 1.0);
   for (int iter = 0; iter < 12; ++iter) {
     const Bezier4Eval e = evalBezier4(bz, u);
@@ -150,17 +157,19 @@ double projectOntoBezier(const std::array<glm::dvec4, 4>& bz, const Vec3& x, dou
     const Vec3 w = x - p;
     const double f = glm::dot(w, d1);
     const double speed2 = glm::dot(d1, d1);
-    if (!(speed2 > 0.0)) break;
+    if (!(speed2 > 0.0)) return {u, segmentPointOf(e)};
     // Newton on f(u) = (x - p(u)) . p'(u); where f' >= 0 (x beyond the centre of
     // curvature) fall back to the Gauss-Newton slope -|p'|^2, which always descends.
     double fp = -speed2 + glm::dot(w, d2);
     if (!(fp < -0.25 * speed2)) fp = -speed2;
     const double next = std::clamp(u - f / fp, 0.0, 1.0);
-    const double step = std::abs(next - u);
+    // Newton converges quadratically, so a step this small is about how far u is from
+    // the foot (the fallback's steps only arise beyond the centre of curvature, where
+    // the nearest point is a poor guide anyway; at an end the clamp makes the step zero).
+    if (std::abs(next - u) < kFootTolerance) return {u, segmentPointOf(e)};
     u = next;
-    if (step < 1e-13) break;
   }
-  return u;
+  return {u, segmentPointOf(evalBezier4(bz, u))};
 }
 
 const char* basisName(CurveBasis basis) {

@@ -101,6 +101,17 @@ double projectOntoSegment(const CurveBuffers& b, std::size_t segment, const Vec3
 /// The same from the segment's Bezier points (segmentBezier).
 double projectOntoBezier(const std::array<glm::dvec4, 4>& bz, const Vec3& x, double u0);
 
+/// A foot of the perpendicular with the curve evaluated there.
+struct BezierFoot {
+  double u = 0.0;
+  SegmentPoint point;
+};
+/// projectOntoBezier with the evaluation at the foot, which the hits need: the last
+/// Newton evaluation is returned rather than repeated. Its u is within kFootTolerance of
+/// the exact foot (the step that remains), where the float geometry cannot tell them apart.
+BezierFoot footOnBezier(const std::array<glm::dvec4, 4>& bz, const Vec3& x, double u0);
+inline constexpr double kFootTolerance = 1e-10;
+
 /// Human-readable names for messages ("bezier", "round").
 const char* basisName(CurveBasis basis);
 const char* styleName(CurveStyle style);

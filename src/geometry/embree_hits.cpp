@@ -154,21 +154,21 @@ void EmbreeTraceableScene::fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceH
       // A chord leans against the curve, so a point on its tube next to a joint of two
       // pieces may have its foot on the neighbouring piece: look there when the foot on
       // this one is its end (at a kink it is the end of both).
-      std::array<glm::dvec4, 4> bz = segmentBezier(group.drawn, piece);
-      u = projectOntoBezier(bz, x, u);
+      ProjectedPiece projected{segmentBezier(group.drawn, piece), {}};
+      projected.foot = footOnBezier(projected.bz, x, u);
+      u = projected.foot.u;
       const bool joinedNext = u >= 1.0 && (group.chordFlags[group.chordFirst[piece + 1] - 1] & kNeighborRight);
       const bool joinedPrev = u <= 0.0 && (group.chordFlags[first] & kNeighborLeft);
       if (joinedNext || joinedPrev) {
         const std::uint32_t other = joinedNext ? piece + 1 : piece - 1;
-        const std::array<glm::dvec4, 4> otherBz = segmentBezier(group.drawn, other);
-        const double v = projectOntoBezier(otherBz, x, joinedNext ? 0.0 : 1.0);
-        if (v > 0.0 && v < 1.0) {
+        ProjectedPiece there{segmentBezier(group.drawn, other), {}};
+        there.foot = footOnBezier(there.bz, x, joinedNext ? 0.0 : 1.0);
+        if (there.foot.u > 0.0 && there.foot.u < 1.0) {
           piece = other;
-          u = v;
-          bz = otherBz;
+          projected = there;
         }
       }
-      fillCurveHit(group.drawn, group.curveOf[piece], piece, u, x, dn, ngEmbree, hit, &bz);
+      fillCurveHit(group.drawn, group.curveOf[piece], piece, projected.foot.u, x, dn, ngEmbree, hit, &projected);
       return;
     }
     case GeomKind::AuxSpheres:
@@ -259,15 +259,20 @@ void EmbreeTraceableScene::fillLineHit(const LineRecord& rec, const Vec3& pa, co
 
 void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim,
                                         double uEmbree, const Vec3& x, const Vec3& d, const Vec3& ng,
-                                        SurfaceHit& hit, const std::array<glm::dvec4, 4>* chordPiece) const {
+                                        SurfaceHit& hit, const ProjectedPiece* chordPiece) const {
   // One basis change for the projection and the evaluation (this runs once per curve hit).
   // Chord hits come projected already, with their piece (the CurveChords case of fillHit).
   const bool chord = chordPiece != nullptr;
-  const std::array<glm::dvec4, 4> bz = chord ? *chordPiece : segmentBezier(b, prim);
-  const double u = chord ? uEmbree : projectOntoBezier(bz, x, uEmbree);
-  const SegmentPoint sp = evaluateBezierSegment(bz, u);
+  ProjectedPiece own;
+  if (!chord) {
+    own.bz = segmentBezier(b, prim);
+    own.foot = footOnBezier(own.bz, x, uEmbree);
+  }
+  const std::array<glm::dvec4, 4>& bz = chord ? chordPiece->bz : own.bz;
+  const double u = chord ? chordPiece->foot.u : own.foot.u;
+  const SegmentPoint& sp = chord ? chordPiece->foot.point : own.foot.point;
   const double speed1 = glm::length(sp.d1);
-  const Vec3 tangent = speed1 > 0.0 && std::isfinite(speed1) ? sp.d1 / speed1 : anyPerpendicular(ng);
+  const Vec3 tangent = speed1 > 0.0 && std::isfinite(speed1) ? sp.d1 * (1.0 / speed1) : anyPerpendicular(ng);
   const Vec3 radial = perpendicularPart(x - sp.p, tangent, ng);
   hit.kind = SurfaceHit::Kind::Curve;
   hit.curveIndex = curve;
@@ -291,8 +296,7 @@ void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t cur
         if ((u <= 0.0 && along < 0.0) || (u >= 1.0 && along > 0.0)) {
           n = safeNormalize(rel, ng);
         } else {
-          const double speed = glm::length(sp.d1);
-          const double slope = speed > 0.0 ? sp.dr / speed : 0.0;
+          const double slope = speed1 > 0.0 ? sp.dr / speed1 : 0.0;
           n = safeNormalize(radial - slope * tangent, ng);
         }
         setFrame(hit, x, ng, n, tangent);
@@ -310,8 +314,7 @@ void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t cur
       // Swept circle: the surface point is p(u) + r(u) R in the plane normal to the
       // tangent; its normal tilts against the tangent by the radius slope,
       // n ~ R - (dr/ds) T with dr/ds = r'(u) / |p'(u)| (a cone's normal).
-      const double speed = glm::length(sp.d1);
-      const double slope = speed > 0.0 ? sp.dr / speed : 0.0;
+      const double slope = speed1 > 0.0 ? sp.dr / speed1 : 0.0;
       const Vec3 n = safeNormalize(radial - slope * tangent, ng);
       setFrame(hit, sp.p + sp.r * radial, n, n, tangent);
       hit.across = static_cast<float>(acrossOf(radial, tangent, d));

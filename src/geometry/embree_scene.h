@@ -208,12 +208,17 @@ class EmbreeTraceableScene final : public TraceableScene {
 
   // Hits (embree_hits.cpp).
   void fillHit(const Ray& ray, const RTCRayHit& rh, SurfaceHit& hit) const;
-  /// chordPiece: Embree hit a chord of this piece, in Bezier form (x and ng are on the chord
-  /// tube, and u is already the foot of x on the piece); else u is Embree's, the guess the
-  /// projection starts from.
+  /// A piece in Bezier form with the foot of a hit point on it.
+  struct ProjectedPiece {
+    std::array<glm::dvec4, 4> bz;
+    BezierFoot foot;
+  };
+  /// chordPiece: Embree hit a chord of this piece (x and ng are on the chord tube, and the
+  /// foot of x on the piece is found already; u is its u); else u is Embree's, the guess
+  /// the projection starts from.
   void fillCurveHit(const CurveBuffers& b, std::uint32_t curve, std::uint32_t prim, double u, const Vec3& x,
                     const Vec3& d, const Vec3& ng, SurfaceHit& hit,
-                    const std::array<glm::dvec4, 4>* chordPiece = nullptr) const;
+                    const ProjectedPiece* chordPiece = nullptr) const;
   /// Sphere k of `set` hit at x (in the set's frame).
   static void fillAuxSphereHit(const AuxSphereSet& set, std::uint32_t k, const Vec3& x, const Vec3& d,
                                const Vec3& ng, SurfaceHit& hit);

@@ -15,7 +15,8 @@ namespace ct::hitframe {
 /// v / |v|, or fallback for a zero or non-finite v.
 inline Vec3 safeNormalize(const Vec3& v, const Vec3& fallback) {
   const double l = glm::length(v);
-  return l > 0.0 && std::isfinite(l) ? v / l : fallback;
+  // One division, not three: the hits' normalisations wait on their divisions.
+  return l > 0.0 && std::isfinite(l) ? v * (1.0 / l) : fallback;
 }
 
 /// Any unit vector perpendicular to unit n.
@@ -34,7 +35,7 @@ inline Vec3 perpendicularPart(const Vec3& v, const Vec3& t, const Vec3& fallback
 inline double acrossOf(const Vec3& radial, const Vec3& tangent, const Vec3& d) {
   const Vec3 b = glm::cross(tangent, d);
   const double l = glm::length(b);
-  return l > 0.0 ? std::clamp(glm::dot(radial, b / l), -1.0, 1.0) : 0.0;
+  return l > 0.0 ? std::clamp(glm::dot(radial, b) / l, -1.0, 1.0) : 0.0;
 }
 
 inline Vec3f toF(const Vec3& v) {

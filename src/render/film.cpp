@@ -38,10 +38,12 @@ void PixelAccumulator::reset() {
 
 void PixelAccumulator::resolve(PixelValue& out) const {
   if (m_n == 0 || m_w == 0.0) return;
-  const glm::dvec3 mu = m_wL / m_w;
+  // One division for the means, which runs once a pixel.
+  const double inv = 1.0 / m_w;
+  const glm::dvec3 mu = m_wL * inv;
   out.color = glm::vec3(mu);
-  out.alpha = static_cast<float>(m_wAlpha / m_w);
-  out.albedo = glm::vec3(m_wAlbedo / m_w);
+  out.alpha = static_cast<float>(m_wAlpha * inv);
+  out.albedo = glm::vec3(m_wAlbedo * inv);
   const double len = glm::length(m_wNormal);
   out.normal = len > 0.0 ? glm::vec3(m_wNormal / len) : glm::vec3(0.0f);
   if (m_n > 1) {

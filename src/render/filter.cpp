@@ -11,46 +11,41 @@
 namespace ct {
 
 namespace {
-constexpr int kTableSize = 2048;  // bins of the tabulated filter
-// Entries of the guide table. The level interval of a uniform u holds on average
-// 1 + kTableSize / kGuideSize candidate bins (the sum over bins of
-// p_i (1 + 1 / (kGuideSize p_i))), so with four entries per bin a sample
-// mostly needs one comparison instead of a binary search whose branches
-// mispredict (measured: 51 ns -> 13 ns per 2D sample; the tables take 24 KiB).
-constexpr int kGuideSize = 4 * kTableSize;
-static_assert(kTableSize <= 65536, "guide entries are 16-bit bin indices");
-}
+// Levels of the inverse table: a 2D sample is two table reads and two interpolations
+// (measured: the guided search of a 2048-bin cdf it replaces took 7.5 % of a primary-ray
+// render, being two chains of dependent reads into 24 KiB that traversal had evicted;
+// this table is 8 KiB).
+constexpr int kLevels = 2048;
+// Bins of the quadrature the inverse is taken from, eight per level so that a level's
+// offset is located within an eighth of its interval before the linear step.
+constexpr int kQuadrature = 8 * kLevels;
+}  // namespace
 
 PixelFilter2D::PixelFilter2D(PixelFilter type, double radius)
     : m_type(type), m_radius(static_cast<float>(radius)) {
   if (!(m_radius > 0.0f)) {
     throw std::invalid_argument("film: filter radius must be positive, got " + std::to_string(radius));
   }
-  if (m_type != PixelFilter::Box) {
-    // Tabulate f finely and accumulate it; the guide table jumps straight to
-    // the bin of a level so sampling costs a lookup and a short scan.
-    std::vector<double> w(kTableSize);
-    double sum = 0.0;
-    for (int i = 0; i < kTableSize; ++i) {
-      const float x = ((static_cast<float>(i) + 0.5f) / kTableSize * 2.0f - 1.0f) * m_radius;
-      w[i] = evaluate1D(x);
-      sum += w[i];
-    }
-    m_cdf.assign(kTableSize + 1, 0.0f);
-    double run = 0.0;
-    for (int i = 0; i < kTableSize; ++i) {
-      run += w[i];
-      m_cdf[i + 1] = static_cast<float>(run / sum);
-    }
-    m_cdf[kTableSize] = 1.0f;
-    m_guide.resize(kGuideSize + 1);
-    int bin = 0;
-    for (int j = 0; j <= kGuideSize; ++j) {
-      const float level = static_cast<float>(j) / kGuideSize;
-      while (bin < kTableSize - 1 && m_cdf[bin + 1] <= level) ++bin;
-      m_guide[j] = static_cast<std::uint16_t>(bin);
-    }
+  if (m_type == PixelFilter::Box) return;
+  // The cumulative integral by the midpoint rule, in double; then, walking it once,
+  // the offset where it reaches each level, linear within the quadrature bin.
+  std::vector<double> cdf(kQuadrature + 1, 0.0);
+  for (int i = 0; i < kQuadrature; ++i) {
+    const double x = ((i + 0.5) / kQuadrature * 2.0 - 1.0) * m_radius;
+    cdf[i + 1] = cdf[i] + evaluate1D(static_cast<float>(x));
   }
+  const double total = cdf[kQuadrature];
+  m_inverse.resize(kLevels + 1);
+  int bin = 0;
+  for (int j = 0; j <= kLevels; ++j) {
+    const double level = total * j / kLevels;
+    while (bin < kQuadrature - 1 && cdf[bin + 1] <= level) ++bin;
+    const double width = cdf[bin + 1] - cdf[bin];
+    const double frac = width > 0.0 ? std::clamp((level - cdf[bin]) / width, 0.0, 1.0) : 0.0;
+    m_inverse[j] = static_cast<float>(((bin + frac) / kQuadrature * 2.0 - 1.0) * m_radius);
+  }
+  m_inverse.front() = -m_radius;
+  m_inverse.back() = m_radius;
 }
 
 float PixelFilter2D::evaluate1D(float x) const {
@@ -81,21 +76,11 @@ glm::vec2 PixelFilter2D::sample(glm::vec2 u, float& weight) const {
     weight = 1.0f;
     return {(2.0f * u.x - 1.0f) * m_radius, (2.0f * u.y - 1.0f) * m_radius};
   }
-  // Per axis: find the last bin i with cdf[i] <= u (the bin whose cdf interval
-  // holds u), place x linearly inside it.
   const auto sampleAxis = [this](float ui) {
-    // The bin lies between the guide entries of this level and the next (both
-    // at most kTableSize - 1); the cdf is non-decreasing, so a forward scan
-    // finds it. The first step is written without a branch since whether it
-    // is taken is unpredictable; further steps are rare.
-    const int j = std::min(static_cast<int>(ui * kGuideSize), kGuideSize - 1);
-    int i = m_guide[j];
-    const int last = m_guide[j + 1];
-    i += static_cast<int>((i < last) & (m_cdf[i + 1] <= ui));
-    while (i < last && m_cdf[i + 1] <= ui) ++i;
-    const float lo = m_cdf[i], width = m_cdf[i + 1] - lo;
-    const float frac = width > 0.0f ? std::clamp((ui - lo) / width, 0.0f, 1.0f) : 0.5f;
-    return ((static_cast<float>(i) + frac) / kTableSize * 2.0f - 1.0f) * m_radius;
+    const float t = std::clamp(ui, 0.0f, 1.0f) * static_cast<float>(kLevels);
+    const int j = std::min(static_cast<int>(t), kLevels - 1);
+    const float lo = m_inverse[j], hi = m_inverse[j + 1];
+    return lo + (t - static_cast<float>(j)) * (hi - lo);
   };
   const float x = sampleAxis(u.x);
   const float y = sampleAxis(u.y);

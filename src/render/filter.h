@@ -8,7 +8,6 @@
 
 #include <glm/vec2.hpp>
 
-#include <cstdint>
 #include <vector>
 
 namespace ct {
@@ -26,9 +25,11 @@ class PixelFilter2D {
   float evaluate(glm::vec2 offset) const { return evaluate1D(offset.x) * evaluate1D(offset.y); }
 
   /// Offset from the pixel centre distributed like the filter. The filter is applied in
-  /// its tabulated form (per axis piecewise constant over 2048 bins, which no image can
-  /// tell from the exact curve), whose samples all have weight 1: a pixel is the plain
-  /// mean of its samples. Kept as an out-parameter for filters that would need weights.
+  /// its tabulated form: per axis, the inverse of its cumulative integral at 2048 equally
+  /// spaced levels, interpolated linearly in between. That is a density which is constant
+  /// over each of 2048 intervals of equal mass, which no image can tell from the exact
+  /// curve. Its samples all have weight 1: a pixel is the plain mean of its samples. Kept
+  /// as an out-parameter for filters that would need weights.
   glm::vec2 sample(glm::vec2 u, float& weight) const;
 
   float radius() const { return m_radius; }
@@ -37,8 +38,9 @@ class PixelFilter2D {
  private:
   PixelFilter m_type;
   float m_radius;
-  std::vector<float> m_cdf;  ///< cumulative integral of the tabulated 1D filter, 0 .. 1
-  std::vector<std::uint16_t> m_guide;  ///< m_guide[j]: the bin holding the level j / (size - 1)
+  /// m_inverse[j]: the offset (pixels) below which the 1D filter holds the fraction
+  /// j / (size - 1) of its integral; empty for the box, which is sampled in closed form.
+  std::vector<float> m_inverse;
 };
 
 }  // namespace ct

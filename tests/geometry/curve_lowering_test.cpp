@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -327,6 +328,43 @@ TEST(Overlay, PointsPolygonAndVelocityArrow) {
   OverlayGeometry none;
   appendOverlay(d, 2, 0.1, none);
   EXPECT_TRUE(none.spheres.empty() && none.chains.empty() && none.cones.empty());
+}
+
+TEST(CurveBuffers, FootOnBezierFindsThePerpendicularsFootWithItsEvaluation) {
+  // Points placed at a known distance along a normal of a bent cubic: the foot must be
+  // found to 1e-9 in u from a start 0.03 off (as a chord's or Embree's u is), and the
+  // evaluation handed back must be the curve's at the u handed back, bit for bit.
+  const std::array<glm::dvec4, 4> bz{glm::dvec4(0.0, 0.0, 0.0, 0.01), glm::dvec4(0.3, 0.4, 0.1, 0.012),
+                                     glm::dvec4(0.7, 0.5, -0.2, 0.008), glm::dvec4(1.0, 0.1, 0.0, 0.01)};
+  int checked = 0;
+  for (double uStar = 0.05; uStar < 0.96; uStar += 0.05) {
+    const SegmentPoint at = evaluateBezierSegment(bz, uStar);
+    const Vec3 t = glm::normalize(at.d1);
+    const Vec3 n1 = glm::normalize(glm::cross(t, Vec3(0.0, 0.0, 1.0)));
+    const Vec3 n2 = glm::cross(t, n1);
+    for (double angle : {0.0, 1.3, 2.9, 4.4}) {
+      const Vec3 x = at.p + 0.01 * (std::cos(angle) * n1 + std::sin(angle) * n2);
+      for (double start : {uStar - 0.03, uStar + 0.03}) {
+        const BezierFoot foot = footOnBezier(bz, x, start);
+        EXPECT_NEAR(foot.u, uStar, 1e-9) << "u* " << uStar << " angle " << angle << " start " << start;
+        const SegmentPoint there = evaluateBezierSegment(bz, foot.u);
+        EXPECT_EQ(foot.point.p, there.p);
+        EXPECT_EQ(foot.point.d1, there.d1);
+        EXPECT_EQ(foot.point.d2, there.d2);
+        EXPECT_EQ(foot.point.r, there.r);
+        EXPECT_EQ(foot.point.dr, there.dr);
+        EXPECT_EQ(projectOntoBezier(bz, x, start), foot.u);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 19 * 4 * 2);
+  // Beyond an end the foot is the end itself.
+  const SegmentPoint end = evaluateBezierSegment(bz, 1.0);
+  const BezierFoot past = footOnBezier(bz, end.p + 0.05 * glm::normalize(end.d1), 0.9);
+  EXPECT_EQ(past.u, 1.0);
+  EXPECT_EQ(past.point.p, end.p);
+  EXPECT_EQ(footOnBezier(bz, Vec3(-0.1, -0.1, 0.0), 0.2).u, 0.0);
 }
 
 }  // namespace

@@ -65,55 +65,54 @@ TEST(Filter, ImportanceSamplingReproducesFilteredMoments) {
   }
 }
 
-TEST(Filter, TableLookupInvertsTheTabulatedCdfExactly) {
-  // The tabulated filter written out independently (2048 bins, midpoint values, cdf
-  // accumulated in double and stored as float), inverted by a binary search over the
-  // whole cdf: the sampler's guided lookup must give bit-identical offsets.
-  constexpr int bins = 2048;
+TEST(Filter, SamplesInvertTheFiltersCumulativeIntegral) {
+  // The offset drawn from level u must be where the filter's own cumulative integral,
+  // computed here independently (Simpson's rule over the exact 1D filter), reaches u:
+  // to quadrature accuracy at the table's levels, and within half of one level's mass
+  // (1/2048) between them, where the table interpolates (the most is reached in the
+  // tails, where the filter's density changes most across a level: 1.3e-4 for the
+  // Gaussian, 2.0e-4 for Blackman-Harris). A level read one entry off would be a whole
+  // level (4.9e-4) away, and so would an offset taken without the interpolation.
   for (PixelFilter type : {PixelFilter::Gaussian, PixelFilter::BlackmanHarris}) {
     for (double radius : {0.7, 1.5, 2.5}) {
       const PixelFilter2D f(type, radius);
-      const float r = static_cast<float>(radius);
-      std::vector<double> w(bins);
-      double sum = 0.0;
-      for (int i = 0; i < bins; ++i) {
-        w[i] = f.evaluate1D(((static_cast<float>(i) + 0.5f) / bins * 2.0f - 1.0f) * r);
-        sum += w[i];
+      const int steps = 200000;  // even, for Simpson
+      const double h = 2.0 * radius / steps;
+      std::vector<double> cdf(steps + 1, 0.0);  // at x_k = -radius + k h, by pairs of steps
+      const auto fx = [&](double x) { return static_cast<double>(f.evaluate1D(static_cast<float>(x))); };
+      for (int k = 0; k + 2 <= steps; k += 2) {
+        const double a = -radius + k * h;
+        const double fa = fx(a), fm = fx(a + h), fb = fx(a + 2 * h);
+        cdf[k + 1] = cdf[k] + h / 12.0 * (5 * fa + 8 * fm - fb);  // the first half of the pair
+        cdf[k + 2] = cdf[k] + h / 3.0 * (fa + 4 * fm + fb);
       }
-      std::vector<float> cdf(bins + 1, 0.0f);
-      double run = 0.0;
-      for (int i = 0; i < bins; ++i) {
-        run += w[i];
-        cdf[i + 1] = static_cast<float>(run / sum);
-      }
-      cdf[bins] = 1.0f;
-      const auto expected = [&](float u) {
-        const int i = std::min(static_cast<int>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin()) - 1,
-                               bins - 1);
-        const float width = cdf[i + 1] - cdf[i];
-        const float frac = width > 0.0f ? std::clamp((u - cdf[i]) / width, 0.0f, 1.0f) : 0.5f;
-        return ((static_cast<float>(i) + frac) / bins * 2.0f - 1.0f) * r;
+      const double total = cdf[steps];
+      const auto cumulative = [&](double x) {
+        const double pos = std::clamp((x + radius) / h, 0.0, static_cast<double>(steps));
+        const int k = std::min(static_cast<int>(pos), steps - 1);
+        return (cdf[k] + (pos - k) * (cdf[k + 1] - cdf[k])) / total;
       };
-      // Random levels, plus every bin boundary and its float neighbours (where an
-      // off-by-one bin would show).
-      std::vector<float> us;
+      double worstAtLevels = 0.0, worstBetween = 0.0;
+      float previous = -static_cast<float>(radius);
+      for (int j = 0; j <= 2048; ++j) {
+        float w = 0.0f;
+        const float x = f.sample({static_cast<float>(j) / 2048.0f, 0.5f}, w).x;
+        worstAtLevels = std::max(worstAtLevels, std::abs(cumulative(x) - j / 2048.0));
+        EXPECT_GE(x, previous);  // the inverse of a cumulative integral does not fall
+        previous = x;
+      }
       std::mt19937 rng(5);
       std::uniform_real_distribution<float> uni(0.0f, 1.0f);
-      for (int k = 0; k < 20000; ++k) us.push_back(uni(rng));
-      for (int i = 0; i < bins; ++i) {
-        us.push_back(cdf[i]);
-        us.push_back(std::nextafter(cdf[i], 0.0f));
-        us.push_back(std::nextafter(cdf[i], 1.0f));
+      for (int k = 0; k < 20000; ++k) {
+        const float u = uni(rng);
+        float w = 0.0f;
+        const glm::vec2 o = f.sample({u, 1.0f - u}, w);
+        worstBetween = std::max({worstBetween, std::abs(cumulative(o.x) - u), std::abs(cumulative(o.y) - (1.0 - u))});
       }
-      for (int j = 0; j < 4096; ++j) us.push_back(static_cast<float>(j) / 4096.0f);  // guide levels
-      us.push_back(std::nextafter(1.0f, 0.0f));
-      int mismatches = 0;
-      for (float u : us) {
-        float weight = 0.0f;
-        const glm::vec2 o = f.sample({u, 1.0f - u}, weight);
-        if (o.x != expected(u) || o.y != expected(1.0f - u)) ++mismatches;
-      }
-      EXPECT_EQ(mismatches, 0) << "filter " << static_cast<int>(type) << " radius " << radius;
+      EXPECT_LT(worstAtLevels, 2e-5) << "filter " << static_cast<int>(type) << " radius " << radius;
+      EXPECT_LT(worstBetween, 0.5 / 2048.0) << "filter " << static_cast<int>(type) << " radius " << radius;
+      float w = 0.0f;
+      EXPECT_EQ(f.sample({0.0f, 1.0f}, w), glm::vec2(-radius, radius));
     }
   }
 }
