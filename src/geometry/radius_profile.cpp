@@ -41,7 +41,7 @@ RadiusProfile::RadiusProfile(const RadiusSpec& spec, const Curve& curve, const s
   if (!(m_max > 0.0)) fail(who, "radius is zero everywhere, nothing would be drawn");
 
   if (spec.kind != RadiusSpec::Kind::PerPoint) {
-    m_values = spec.values;
+    m_values.assign(spec.values.begin(), spec.values.end());
     return;
   }
   // Sort the (parameter, value) pairs: interpolation parameters need not be ascending.
@@ -50,7 +50,7 @@ RadiusProfile::RadiusProfile(const RadiusSpec& spec, const Curve& curve, const s
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return params[a] < params[b]; });
-  m_values = spec.values;  // in control-point order, for perPointValues()
+  m_values.assign(spec.values.begin(), spec.values.end());  // in control-point order, for perPointValues()
   m_params.reserve(order.size());
   std::vector<double> sortedValues;
   sortedValues.reserve(order.size());

@@ -8,7 +8,9 @@
 #include "curves/motion_path.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -152,10 +154,79 @@ struct MaterialDesc {
   HairDesc hair;           ///< hair only
 };
 
+/// The radius values of one curve, a vector of doubles in the size of std::vector. Hair
+/// scenes hold millions of curves, nearly all with one value (constant) or two (a taper),
+/// so up to two are kept in place: a std::vector cost each of them a heap block (32 bytes
+/// with malloc's header) and an allocation while loading. Per-point radii go on the heap.
+class RadiusValues {
+ public:
+  using value_type = double;
+  using iterator = double*;
+  using const_iterator = const double*;
+
+  RadiusValues() = default;
+  RadiusValues(std::initializer_list<double> v) { assign(v.begin(), v.size()); }
+  RadiusValues(const RadiusValues& o) { assign(o.data(), o.size()); }
+  RadiusValues(RadiusValues&& o) noexcept { take(o); }
+  RadiusValues& operator=(const RadiusValues& o) {
+    if (this != &o) assign(o.data(), o.size());
+    return *this;
+  }
+  RadiusValues& operator=(RadiusValues&& o) noexcept {
+    if (this != &o) {
+      release();
+      take(o);
+    }
+    return *this;
+  }
+  RadiusValues& operator=(std::initializer_list<double> v) {
+    assign(v.begin(), v.size());
+    return *this;
+  }
+  ~RadiusValues() { release(); }
+
+  std::size_t size() const { return m_size; }
+  bool empty() const { return m_size == 0; }
+  double* data() { return onHeap() ? m_store.heap : m_store.local; }
+  const double* data() const { return onHeap() ? m_store.heap : m_store.local; }
+  double* begin() { return data(); }
+  double* end() { return data() + m_size; }
+  const double* begin() const { return data(); }
+  const double* end() const { return data() + m_size; }
+  double& operator[](std::size_t i) { return data()[i]; }
+  const double& operator[](std::size_t i) const { return data()[i]; }
+  /// operator[] that throws std::out_of_range past the end.
+  double at(std::size_t i) const;
+
+  void clear() { m_size = 0; }
+  void push_back(double v);
+  /// New values are 0.
+  void resize(std::size_t n);
+
+  friend bool operator==(const RadiusValues& a, const RadiusValues& b);
+  friend bool operator==(const RadiusValues& a, const std::vector<double>& b);
+
+ private:
+  static constexpr std::uint32_t kLocal = 2;
+  bool onHeap() const { return m_capacity > kLocal; }
+  void assign(const double* v, std::size_t n);
+  void reserve(std::size_t n);
+  void take(RadiusValues& o) noexcept;
+  void release() noexcept;
+
+  std::uint32_t m_size = 0;
+  std::uint32_t m_capacity = kLocal;
+  union Store {
+    double local[kLocal];
+    double* heap;
+  } m_store{};
+};
+static_assert(sizeof(RadiusValues) == sizeof(std::vector<double>), "one per strand");
+
 /// Radius along a curve: constant, linear taper in t from r0 to r1, or one per control point.
 struct RadiusSpec {
   enum class Kind : std::uint8_t { Constant, Taper, PerPoint } kind = Kind::Constant;
-  std::vector<double> values{0.02};
+  RadiusValues values{0.02};
 };
 
 /// The extra geometry drawn with a curve for teaching: control points as
@@ -172,7 +243,8 @@ struct OverlayDesc {
 };
 
 /// One curve of the scene. Hair scenes hold millions, so the members are ordered to leave
-/// no padding, and the location's file name is shared (232 bytes; 280 before).
+/// no padding, the location's file name is shared and one or two radii are kept in place
+/// (232 bytes; 280 before, and a heap block for the radius).
 struct CurveDesc {
   std::string name;
   std::unique_ptr<Curve> curve;

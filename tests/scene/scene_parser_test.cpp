@@ -3,6 +3,9 @@
 #include "scene_test_support.h"
 
 #include <filesystem>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 #include <fstream>
 
 using ct::Vec3;
@@ -249,4 +252,54 @@ TEST(SceneParser, TheCurvesOfAFileShareOneCopyOfItsName) {
   EXPECT_NE(&other.str(), &s.curves[0].loc.file.str());
   EXPECT_TRUE(ct::FileName().empty());
   EXPECT_EQ(ct::FileName().str(), "");
+}
+
+TEST(SceneParser, OneOrTwoRadiiAreKeptInTheCurveAndPerPointRadiiOnTheHeap) {
+  const std::string text = R"({"curves": [
+    {"type": "bezier", "points": [[0,0,0],[1,0,0],[2,1,0],[3,0,0]], "radius": 0.01},
+    {"type": "bezier", "points": [[0,0,0],[1,0,0],[2,1,0],[3,0,0]], "radius": [0.02, 0.005]},
+    {"type": "bezier", "points": [[0,0,0],[1,0,0],[2,1,0],[3,0,0]], "radius": [0.01, 0.02, 0.03, 0.04]},
+    {"type": "bezier", "points": [[0,0,0],[1,0,0],[2,1,0],[3,0,0]]}]})";
+  const ct::SceneDesc s = ct::parseScene(text, "radii.json");
+  ASSERT_EQ(s.curves.size(), 4u);
+  const auto inside = [](const ct::CurveDesc& c) {
+    const auto* first = reinterpret_cast<const char*>(&c);
+    const auto* at = reinterpret_cast<const char*>(c.radius.values.data());
+    return at >= first && at < first + sizeof(ct::CurveDesc);
+  };
+  EXPECT_EQ(s.curves[0].radius.values, std::vector<double>{0.01});
+  EXPECT_EQ(s.curves[1].radius.values, (std::vector<double>{0.02, 0.005}));
+  EXPECT_EQ(s.curves[2].radius.values, (std::vector<double>{0.01, 0.02, 0.03, 0.04}));
+  EXPECT_EQ(s.curves[3].radius.values, std::vector<double>{0.02});  // the default
+  EXPECT_TRUE(inside(s.curves[0]) && inside(s.curves[1]) && inside(s.curves[3]));
+  EXPECT_FALSE(inside(s.curves[2]));
+
+  // The vector's own behaviour across the boundary between the two storages.
+  ct::RadiusValues v;
+  EXPECT_TRUE(v.empty());
+  for (int i = 0; i < 9; ++i) v.push_back(0.5 * i);
+  ASSERT_EQ(v.size(), 9u);
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(v[i], 0.5 * i);
+  EXPECT_EQ(v.at(8), 4.0);
+  EXPECT_THROW(static_cast<void>(v.at(9)), std::out_of_range);
+  ct::RadiusValues copy = v;
+  ct::RadiusValues moved = std::move(v);
+  EXPECT_EQ(copy, moved);
+  EXPECT_NE(copy.data(), moved.data());
+  EXPECT_TRUE(v.empty());  // NOLINT(bugprone-use-after-move): a moved-from vector is empty
+  v = {1.0, 2.0};
+  EXPECT_EQ(v, (std::vector<double>{1.0, 2.0}));
+  moved = v;  // heap-held values replaced by local ones
+  EXPECT_EQ(moved, v);
+  copy.resize(1);
+  EXPECT_EQ(copy, std::vector<double>{0.0});
+  copy.resize(3);
+  EXPECT_EQ(copy, (std::vector<double>{0.0, 0.0, 0.0}));
+  ct::RadiusValues local{7.0};
+  ct::RadiusValues stolen = std::move(local);
+  EXPECT_EQ(stolen, std::vector<double>{7.0});
+  stolen = std::move(copy);
+  EXPECT_EQ(stolen.size(), 3u);
+  stolen.clear();
+  EXPECT_TRUE(stolen.empty());
 }
