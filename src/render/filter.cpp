@@ -11,7 +11,7 @@
 namespace ct {
 
 namespace {
-// Levels of the inverse table: a 2D sample is two table reads and two interpolations
+// Levels of the inverse table: a sample is two neighbouring reads and an interpolation per axis
 // (measured: the guided search of a 2048-bin cdf it replaces took 7.5 % of a primary-ray
 // render, being two chains of dependent reads into 24 KiB that traversal had evicted;
 // this table is 8 KiB).
