@@ -3,10 +3,10 @@
 #include "scene_test_support.h"
 
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
-#include <fstream>
 
 using ct::Vec3;
 
@@ -289,7 +289,7 @@ TEST(SceneParser, OneOrTwoRadiiAreKeptInTheCurveAndPerPointRadiiOnTheHeap) {
   EXPECT_TRUE(v.empty());  // NOLINT(bugprone-use-after-move): a moved-from vector is empty
   v = {1.0, 2.0};
   EXPECT_EQ(v, (std::vector<double>{1.0, 2.0}));
-  moved = v;  // heap-held values replaced by local ones
+  moved = v;  // two values copied in place of nine, into the heap block moved holds
   EXPECT_EQ(moved, v);
   copy.resize(1);
   EXPECT_EQ(copy, std::vector<double>{0.0});
