@@ -271,6 +271,37 @@ void fillPacket(const CameraRays& r, std::size_t first, RayHitN& rh) {
 
 }  // namespace
 
+RawTrace traceScene(const TraceableScene& scene, const CameraRays& r, int threads) {
+  RawTrace out;
+  out.hit.assign(r.size(), 0);
+  const std::size_t blocks = r.size() / 16;
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.initialize();
+  const double cpu0 = workCpuSeconds(threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 16), [&](const tbb::blocked_range<std::size_t>& range) {
+      Ray rays[16];
+      SurfaceHit hits[16];
+      bool found[16];
+      for (std::size_t b = range.begin(); b != range.end(); ++b) {
+        const std::size_t first = b * 16;
+        for (std::size_t k = 0; k < 16; ++k) {
+          const std::size_t i = first + k;
+          rays[k].origin = {r.ox[i], r.oy[i], r.oz[i]};
+          rays[k].direction = {r.dx[i], r.dy[i], r.dz[i]};
+        }
+        scene.intersectCoherent(rays, 16, hits, found);
+        for (std::size_t k = 0; k < 16; ++k) out.hit[first + k] = found[k];
+      }
+    });
+  });
+  out.seconds = secondsSince(t0);
+  out.cpuSeconds = workCpuSeconds(threads) - cpu0;
+  for (std::uint8_t h : out.hit) out.hits += h;
+  return out;
+}
+
 RawTrace RawScene::trace(const CameraRays& r, int packet, int threads) const {
   RawTrace out;
   out.hit.assign(r.size(), 0);

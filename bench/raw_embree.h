@@ -7,6 +7,7 @@
 #include "geometry/chords.h"
 #include "geometry/curve_buffers.h"
 #include "geometry/curve_split.h"
+#include "geometry/traceable_scene.h"
 #include "scene/scene_desc.h"
 
 #include <cstdint>
@@ -82,5 +83,12 @@ class RawScene {
   std::size_t m_primitives = 0;
   std::size_t m_bufferBytes = 0;
 };
+
+/// The same camera rays, in the same 16-ray groups, through curvetrace's own scene:
+/// TraceableScene::intersectCoherent, which is Embree's packet traversal and the hit
+/// reconstruction, with no sampler, filter, camera, integrator or film around it. Set
+/// beside the renderer's primary rays and the raw loops, it tells how a camera ray's time
+/// divides between Embree, the hit and the renderer.
+RawTrace traceScene(const TraceableScene& scene, const CameraRays& rays, int threads);
 
 }  // namespace ct::bench

@@ -380,6 +380,18 @@ int runChild(const Options& o) {
     const int rt = o.ratioThreads;
     const Throughput ct1 = primaryThroughput(desc, *scene, rt, repeats + 1, nullptr);
     emit("ct_primary_cpu_mrays", ct1.cpu);
+    Throughput sceneAlone;
+    RawTrace st;
+    for (int r = 0; r < repeats + 1; ++r) {
+      st = traceScene(*scene, rays, rt);
+      sceneAlone.keepBest(static_cast<double>(rays.size()), st.seconds, st.cpuSeconds);
+    }
+    const double hitFraction = static_cast<double>(st.hits) / std::max<std::size_t>(1, rays.size());
+    emit("ct_scene_cpu_mrays", sceneAlone.cpu);
+    emit("ct_hit_fraction", hitFraction);
+    // Microseconds per ray are 1 / (Mrays per second): the difference is the renderer's own.
+    emit("ns_renderer_per_ray", 1e3 / ct1.cpu - 1e3 / sceneAlone.cpu);
+    std::map<std::string, double> x16;
     double best = 0.0;
     std::string bestName;
     // curvetrace's chord rule, when its build used chords (its ray budget may refuse them).
@@ -401,6 +413,7 @@ int runChild(const Options& o) {
         const double mrays = t.cpu;
         const std::string key = "raw." + v.name + ".x" + std::to_string(packet);
         emit(key + "_mrays", mrays);
+        if (packet == 16) x16[v.name] = mrays;
         if (mrays > best) {
           best = mrays;
           bestName = v.name + ".x" + std::to_string(packet);
@@ -430,6 +443,15 @@ int runChild(const Options& o) {
     emit("best_raw_mrays", best);
     std::printf("best_raw %s\n", bestName.c_str());
     emit("ratio", ct1.cpu / best);
+    // The hit's share: curvetrace's scene against the same primitives, flags and packets
+    // traced bare (the end caps, which only curvetrace has, are a few rays of the hits).
+    for (const char* same : {"merged_chords_robust", "merged_adaptive_robust"}) {
+      const auto it = x16.find(same);
+      if (it == x16.end() || st.hits == 0) continue;
+      std::printf("scene_same_raw %s\n", same);
+      emit("ns_hit_per_hit", (1e3 / sceneAlone.cpu - 1e3 / it->second) / hitFraction);
+      break;
+    }
   }
   std::fflush(stdout);
   return status;
@@ -540,6 +562,16 @@ void printTable(const std::vector<Result>& results) {
                   num(r, p + ".x8_mrays"), num(r, p + ".x16_mrays"), num(r, p + ".build_s"), num(r, p + ".prims"));
     }
     if (r.count("best_raw")) std::printf("  best: %s; curvetrace/best = %.3f\n", r.at("best_raw").c_str(), num(r, "ratio"));
+    if (r.count("ct_scene_cpu_mrays")) {
+      std::printf("  curvetrace's scene alone (intersectCoherent: packets and hit reconstruction) %.2f, it/best = %.3f;"
+                  " the renderer's own work %.0f ns per ray\n",
+                  num(r, "ct_scene_cpu_mrays"), num(r, "ct_scene_cpu_mrays") / num(r, "best_raw_mrays"),
+                  num(r, "ns_renderer_per_ray"));
+    }
+    if (r.count("scene_same_raw")) {
+      std::printf("  the hit reconstruction: %.0f ns per hit (%.0f %% of the rays hit), against %s x16\n",
+                  num(r, "ns_hit_per_hit"), 100.0 * num(r, "ct_hit_fraction"), r.at("scene_same_raw").c_str());
+    }
     if (r.count("scaling_primary")) {
       std::printf("  1 -> 2 threads: primary %.2fx (%.2f -> %.2f Mrays/s), path %.2fx (%.3f -> %.3f s)\n",
                   num(r, "scaling_primary"), num(r, "scaling_primary_1t_mrays"), num(r, "scaling_primary_2t_mrays"),
