@@ -21,10 +21,6 @@
 
 namespace ct::bench {
 
-namespace {
-
-}  // namespace
-
 double processCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
@@ -269,32 +265,24 @@ void fillPacket(const CameraRays& r, std::size_t first, RayHitN& rh) {
   }
 }
 
-}  // namespace
-
-RawTrace traceScene(const TraceableScene& scene, const CameraRays& r, int threads) {
+/// Times `groups(begin, end, hit)` over the 16-ray groups of `rays` (one 4x4 pixel block at
+/// one sample index each), on `threads` threads, a range [begin, end) of groups at a time;
+/// it sets hit[i] for each ray it traces.
+template <class Groups>
+RawTrace traceGroups(const CameraRays& rays, int threads, const Groups& groups) {
   RawTrace out;
-  out.hit.assign(r.size(), 0);
-  const std::size_t blocks = r.size() / 16;
+  out.hit.assign(rays.size(), 0);
+  const std::size_t blocks = rays.size() / 16;
+  std::uint8_t* hit = out.hit.data();
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   arena.initialize();
   const double cpu0 = workCpuSeconds(threads);
   const auto t0 = std::chrono::steady_clock::now();
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 16), [&](const tbb::blocked_range<std::size_t>& range) {
-      Ray rays[16];
-      SurfaceHit hits[16];
-      bool found[16];
-      for (std::size_t b = range.begin(); b != range.end(); ++b) {
-        const std::size_t first = b * 16;
-        for (std::size_t k = 0; k < 16; ++k) {
-          const std::size_t i = first + k;
-          rays[k].origin = {r.ox[i], r.oy[i], r.oz[i]};
-          rays[k].direction = {r.dx[i], r.dy[i], r.dz[i]};
-        }
-        scene.intersectCoherent(rays, 16, hits, found);
-        for (std::size_t k = 0; k < 16; ++k) out.hit[first + k] = found[k];
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 16),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        groups(range.begin(), range.end(), hit);
+                      });
   });
   out.seconds = secondsSince(t0);
   out.cpuSeconds = workCpuSeconds(threads) - cpu0;
@@ -302,69 +290,75 @@ RawTrace traceScene(const TraceableScene& scene, const CameraRays& r, int thread
   return out;
 }
 
+}  // namespace
+
+RawTrace traceScene(const TraceableScene& scene, const CameraRays& r, int threads) {
+  return traceGroups(r, threads, [&](std::size_t begin, std::size_t end, std::uint8_t* hit) {
+    Ray rays[16];
+    SurfaceHit hits[16];
+    bool found[16];
+    for (std::size_t b = begin; b != end; ++b) {
+      const std::size_t first = b * 16;
+      for (std::size_t k = 0; k < 16; ++k) {
+        const std::size_t i = first + k;
+        rays[k].origin = {r.ox[i], r.oy[i], r.oz[i]};
+        rays[k].direction = {r.dx[i], r.dy[i], r.dz[i]};
+      }
+      scene.intersectCoherent(rays, 16, hits, found);
+      for (std::size_t k = 0; k < 16; ++k) hit[first + k] = found[k];
+    }
+  });
+}
+
 RawTrace RawScene::trace(const CameraRays& r, int packet, int threads) const {
-  RawTrace out;
-  out.hit.assign(r.size(), 0);
   RTCScene scene = m_impl->scene;
-  const std::size_t blocks = r.size() / 16;
-  std::uint8_t* hit = out.hit.data();
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.initialize();
-  const double cpu0 = workCpuSeconds(threads);
-  const auto t0 = std::chrono::steady_clock::now();
-  arena.execute([&] {
-    // 16-ray groups: one 4x4 pixel block at one sample index.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 16), [&](const tbb::blocked_range<std::size_t>& range) {
-      RTCIntersectContext ctx;
-      rtcInitIntersectContext(&ctx);
-      if (packet > 1) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-      for (std::size_t b = range.begin(); b != range.end(); ++b) {
-        const std::size_t first = b * 16;
-        if (packet == 16) {
-          alignas(64) RTCRayHit16 rh;
-          alignas(64) int valid[16];
+  return traceGroups(r, threads, [&](std::size_t begin, std::size_t end, std::uint8_t* hit) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    if (packet > 1) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (std::size_t b = begin; b != end; ++b) {
+      const std::size_t first = b * 16;
+      if (packet == 16) {
+        alignas(64) RTCRayHit16 rh;
+        alignas(64) int valid[16];
+        for (int& v : valid) v = -1;
+        fillPacket<16>(r, first, rh);
+        rtcIntersect16(valid, scene, &ctx, &rh);
+        for (int k = 0; k < 16; ++k) hit[first + k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+      } else if (packet == 8) {
+        for (std::size_t half = 0; half < 2; ++half) {
+          alignas(32) RTCRayHit8 rh;
+          alignas(32) int valid[8];
           for (int& v : valid) v = -1;
-          fillPacket<16>(r, first, rh);
-          rtcIntersect16(valid, scene, &ctx, &rh);
-          for (int k = 0; k < 16; ++k) hit[first + k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
-        } else if (packet == 8) {
-          for (std::size_t half = 0; half < 2; ++half) {
-            alignas(32) RTCRayHit8 rh;
-            alignas(32) int valid[8];
-            for (int& v : valid) v = -1;
-            fillPacket<8>(r, first + 8 * half, rh);  // rows 0-1 / 2-3 of the block: 4x2 pixels
-            rtcIntersect8(valid, scene, &ctx, &rh);
-            for (int k = 0; k < 8; ++k) hit[first + 8 * half + k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
-          }
-        } else {
-          for (std::size_t k = 0; k < 16; ++k) {
-            const std::size_t i = first + k;
-            RTCRayHit rh;
-            rh.ray.org_x = r.ox[i];
-            rh.ray.org_y = r.oy[i];
-            rh.ray.org_z = r.oz[i];
-            rh.ray.dir_x = r.dx[i];
-            rh.ray.dir_y = r.dy[i];
-            rh.ray.dir_z = r.dz[i];
-            rh.ray.tnear = 0.0f;
-            rh.ray.tfar = std::numeric_limits<float>::infinity();
-            rh.ray.time = 0.0f;
-            rh.ray.mask = 0xFFFFFFFFu;
-            rh.ray.id = 0;
-            rh.ray.flags = 0;
-            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-            rtcIntersect1(scene, &ctx, &rh);
-            hit[i] = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-          }
+          fillPacket<8>(r, first + 8 * half, rh);  // rows 0-1 / 2-3 of the block: 4x2 pixels
+          rtcIntersect8(valid, scene, &ctx, &rh);
+          for (int k = 0; k < 8; ++k)
+            hit[first + 8 * half + k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+        }
+      } else {
+        for (std::size_t k = 0; k < 16; ++k) {
+          const std::size_t i = first + k;
+          RTCRayHit rh;
+          rh.ray.org_x = r.ox[i];
+          rh.ray.org_y = r.oy[i];
+          rh.ray.org_z = r.oz[i];
+          rh.ray.dir_x = r.dx[i];
+          rh.ray.dir_y = r.dy[i];
+          rh.ray.dir_z = r.dz[i];
+          rh.ray.tnear = 0.0f;
+          rh.ray.tfar = std::numeric_limits<float>::infinity();
+          rh.ray.time = 0.0f;
+          rh.ray.mask = 0xFFFFFFFFu;
+          rh.ray.id = 0;
+          rh.ray.flags = 0;
+          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+          rtcIntersect1(scene, &ctx, &rh);
+          hit[i] = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
         }
       }
-    });
+    }
   });
-  out.seconds = secondsSince(t0);
-  out.cpuSeconds = workCpuSeconds(threads) - cpu0;
-  for (std::uint8_t h : out.hit) out.hits += h;
-  return out;
 }
 
 }  // namespace ct::bench

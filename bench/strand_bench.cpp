@@ -563,14 +563,17 @@ void printTable(const std::vector<Result>& results) {
     }
     if (r.count("best_raw")) std::printf("  best: %s; curvetrace/best = %.3f\n", r.at("best_raw").c_str(), num(r, "ratio"));
     if (r.count("ct_scene_cpu_mrays")) {
-      std::printf("  curvetrace's scene alone (intersectCoherent: packets and hit reconstruction) %.2f, it/best = %.3f;"
-                  " the renderer's own work %.0f ns per ray\n",
-                  num(r, "ct_scene_cpu_mrays"), num(r, "ct_scene_cpu_mrays") / num(r, "best_raw_mrays"),
-                  num(r, "ns_renderer_per_ray"));
+      std::printf(
+          "  curvetrace's scene alone (intersectCoherent: packets and hit reconstruction) %.2f, "
+          "it/best = %.3f; the renderer's own work %.0f ns per ray\n",
+          num(r, "ct_scene_cpu_mrays"), num(r, "ct_scene_cpu_mrays") / num(r, "best_raw_mrays"),
+          num(r, "ns_renderer_per_ray"));
     }
     if (r.count("scene_same_raw")) {
-      std::printf("  the hit reconstruction: %.0f ns per hit (%.0f %% of the rays hit), against %s x16\n",
-                  num(r, "ns_hit_per_hit"), 100.0 * num(r, "ct_hit_fraction"), r.at("scene_same_raw").c_str());
+      std::printf(
+          "  the hit reconstruction: %.0f ns per hit (%.0f %% of the rays hit), against %s x16\n",
+          num(r, "ns_hit_per_hit"), 100.0 * num(r, "ct_hit_fraction"),
+          r.at("scene_same_raw").c_str());
     }
     if (r.count("scaling_primary")) {
       std::printf("  1 -> 2 threads: primary %.2fx (%.2f -> %.2f Mrays/s), path %.2fx (%.3f -> %.3f s)\n",
