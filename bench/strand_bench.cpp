@@ -391,7 +391,11 @@ int runChild(const Options& o) {
     emit("ct_hit_fraction", hitFraction);
     // Microseconds per ray are 1 / (Mrays per second): the difference is the renderer's own.
     emit("ns_renderer_per_ray", 1e3 / ct1.cpu - 1e3 / sceneAlone.cpu);
-    std::map<std::string, double> x16;
+    struct Packets {
+      double mrays = 0.0;
+      std::vector<std::uint8_t> hit;
+    };
+    std::map<std::string, Packets> x16;
     double best = 0.0;
     std::string bestName;
     // curvetrace's chord rule, when its build used chords (its ray budget may refuse them).
@@ -413,7 +417,7 @@ int runChild(const Options& o) {
         const double mrays = t.cpu;
         const std::string key = "raw." + v.name + ".x" + std::to_string(packet);
         emit(key + "_mrays", mrays);
-        if (packet == 16) x16[v.name] = mrays;
+        if (packet == 16) x16[v.name] = {mrays, tr.hit};
         if (mrays > best) {
           best = mrays;
           bestName = v.name + ".x" + std::to_string(packet);
@@ -444,12 +448,22 @@ int runChild(const Options& o) {
     std::printf("best_raw %s\n", bestName.c_str());
     emit("ratio", ct1.cpu / best);
     // The hit's share: curvetrace's scene against the same primitives, flags and packets
-    // traced bare (the end caps, which only curvetrace has, are a few rays of the hits).
+    // traced bare. Both must find the same rays hit, but for the end caps, which only
+    // curvetrace has (under 1 % of the hits).
     for (const char* same : {"merged_chords_robust", "merged_adaptive_robust"}) {
       const auto it = x16.find(same);
       if (it == x16.end() || st.hits == 0) continue;
       std::printf("scene_same_raw %s\n", same);
-      emit("ns_hit_per_hit", (1e3 / sceneAlone.cpu - 1e3 / it->second) / hitFraction);
+      emit("ns_hit_per_hit", (1e3 / sceneAlone.cpu - 1e3 / it->second.mrays) / hitFraction);
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < rays.size(); ++i) differ += st.hit[i] != it->second.hit[i];
+      const double frac = static_cast<double>(differ) / static_cast<double>(st.hits);
+      emit("hitdiff.scene", frac);
+      if (frac > 0.02) {
+        std::fprintf(stderr, "strand_bench: curvetrace's scene and raw Embree (%s x16) disagree on %zu of %zu hit rays\n",
+                     same, differ, st.hits);
+        status = 1;
+      }
       break;
     }
   }
@@ -571,9 +585,10 @@ void printTable(const std::vector<Result>& results) {
     }
     if (r.count("scene_same_raw")) {
       std::printf(
-          "  the hit reconstruction: %.0f ns per hit (%.0f %% of the rays hit), against %s x16\n",
+          "  the hit reconstruction: %.0f ns per hit (%.0f %% of the rays hit), against %s x16,"
+          " which disagrees on %.2f %% of the hits\n",
           num(r, "ns_hit_per_hit"), 100.0 * num(r, "ct_hit_fraction"),
-          r.at("scene_same_raw").c_str());
+          r.at("scene_same_raw").c_str(), 100.0 * num(r, "hitdiff.scene"));
     }
     if (r.count("scaling_primary")) {
       std::printf("  1 -> 2 threads: primary %.2fx (%.2f -> %.2f Mrays/s), path %.2fx (%.3f -> %.3f s)\n",
