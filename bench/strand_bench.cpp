@@ -389,7 +389,7 @@ int runChild(const Options& o) {
     const double hitFraction = static_cast<double>(st.hits) / std::max<std::size_t>(1, rays.size());
     emit("ct_scene_cpu_mrays", sceneAlone.cpu);
     emit("ct_hit_fraction", hitFraction);
-    // Microseconds per ray are 1 / (Mrays per second): the difference is the renderer's own.
+    // 1e3 / (Mrays per second) is nanoseconds per ray: the difference is the renderer's own work.
     emit("ns_renderer_per_ray", 1e3 / ct1.cpu - 1e3 / sceneAlone.cpu);
     struct Packets {
       double mrays = 0.0;
@@ -448,8 +448,8 @@ int runChild(const Options& o) {
     std::printf("best_raw %s\n", bestName.c_str());
     emit("ratio", ct1.cpu / best);
     // The hit's share: curvetrace's scene against the same primitives, flags and packets
-    // traced bare. Both must find the same rays hit, but for the end caps, which only
-    // curvetrace has (under 1 % of the hits).
+    // traced bare. Both must find the same rays hit (curvetrace's end caps lie within the
+    // round ends of the bare chords: 0.00 % apart on the quick configurations).
     for (const char* same : {"merged_chords_robust", "merged_adaptive_robust"}) {
       const auto it = x16.find(same);
       if (it == x16.end() || st.hits == 0) continue;
