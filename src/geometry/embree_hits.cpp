@@ -264,13 +264,15 @@ void EmbreeTraceableScene::fillCurveHit(const CurveBuffers& b, std::uint32_t cur
   // Chord hits come projected already, with their piece (the CurveChords case of fillHit).
   const bool chord = chordPiece != nullptr;
   ProjectedPiece own;
+  const ProjectedPiece* piece = chordPiece;
   if (!chord) {
     own.bz = segmentBezier(b, prim);
     own.foot = footOnBezier(own.bz, x, uEmbree);
+    piece = &own;
   }
-  const std::array<glm::dvec4, 4>& bz = chord ? chordPiece->bz : own.bz;
-  const double u = chord ? chordPiece->foot.u : own.foot.u;
-  const SegmentPoint& sp = chord ? chordPiece->foot.point : own.foot.point;
+  const std::array<glm::dvec4, 4>& bz = piece->bz;
+  const double u = piece->foot.u;
+  const SegmentPoint& sp = piece->foot.point;
   const double speed1 = glm::length(sp.d1);
   const Vec3 tangent = speed1 > 0.0 && std::isfinite(speed1) ? sp.d1 * (1.0 / speed1) : anyPerpendicular(ng);
   const Vec3 radial = perpendicularPart(x - sp.p, tangent, ng);
